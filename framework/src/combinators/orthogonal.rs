@@ -1,0 +1,68 @@
+//! `Orthogonal`: children that own disjoint axes, all active at once (§4.2.4: "tactile
+//! and visual feedback control independent degrees of freedom").
+
+use crate::axes::AxisSet;
+use crate::effort::Effort;
+use crate::needs::Needs;
+use crate::node::{Node, Status, TickContext};
+
+/// Two children of an [`Orthogonal`] claim the same axes.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("children {first} and {second} of Orthogonal both command {}", .axes.names())]
+pub struct OverlapError {
+    /// Index of the earlier child.
+    pub first: usize,
+    /// Index of the later child.
+    pub second: usize,
+    /// The axes both claim.
+    pub axes: AxisSet,
+}
+
+/// Ticks every child each tick and stacks their task rows. Children own disjoint axes
+/// (checked when built), so no child's rows can disturb another's. Done when all
+/// children are done; failed as soon as one fails.
+pub struct Orthogonal {
+    children: Vec<Box<dyn Node>>,
+}
+
+impl Orthogonal {
+    /// An orthogonal combination; fails if two children declare a common axis.
+    pub fn new(children: Vec<Box<dyn Node>>) -> Result<Self, OverlapError> {
+        let axes: Vec<AxisSet> = children.iter().map(|c| c.needs().axes).collect();
+        for (second, b) in axes.iter().enumerate() {
+            for (first, a) in axes[..second].iter().enumerate() {
+                let common = a.intersection(*b);
+                if !common.is_empty() {
+                    return Err(OverlapError {
+                        first,
+                        second,
+                        axes: common,
+                    });
+                }
+            }
+        }
+        Ok(Orthogonal { children })
+    }
+}
+
+impl Node for Orthogonal {
+    fn name(&self) -> &'static str {
+        "Orthogonal"
+    }
+
+    fn needs(&self) -> Needs {
+        super::union_needs(&self.children)
+    }
+
+    fn start(&mut self, ctx: &TickContext) {
+        super::start_all(&mut self.children, ctx);
+    }
+
+    fn tick(&mut self, ctx: &TickContext, effort: &mut Effort) -> Status {
+        super::all_done(self.children.iter_mut().map(|c| c.tick(ctx, effort)))
+    }
+
+    fn halt(&mut self, ctx: &TickContext) {
+        super::halt_all(&mut self.children, ctx);
+    }
+}

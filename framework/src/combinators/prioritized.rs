@@ -1,0 +1,102 @@
+//! `Prioritized`: a strict hierarchy of tasks, first child highest (§4.2.4, eq 4.7).
+
+use crate::axes::Axis;
+use crate::command::AxisVector;
+use crate::effort::Effort;
+use crate::linalg::{NullSpace, RowSvd};
+use crate::needs::Needs;
+use crate::node::{Node, Status, TickContext};
+
+/// Combines children by strict priority: each child acts only in the null space of all
+/// the children above it,
+///
+/// `s = Σₖ N_{k−1} Jₖ⁺ ẋₖ`, with `N_{k−1} = I − Q Qᵀ` and `Q` an orthonormal basis of
+/// the rows of `J₁ … J_{k−1}`.
+///
+/// For two levels this is exactly eq 4.7, `s = −J⁺e + (I − J⁺J) s_t`, with `s_t` the
+/// lower task's own solution. For more levels the projector is the *augmented* one
+/// (onto the common null space of every higher task), built recursively one level at a
+/// time; that is what makes the hierarchy strict: no lower level can disturb anything a
+/// higher level constrains, whatever the levels' Jacobians. (Projecting each level only
+/// by its parent's null space, `N₁(s₂ + N₂ s₃)`, would let level 3 leak into level 2.)
+///
+/// `Jₖ⁺` is the singular-value-damped pseudo-inverse of [`RowSvd::damped_solve`], so a
+/// singular Jacobian gives a finite command, while a well-conditioned one is met
+/// exactly. The null-space projector is built from the undamped row space, so damping
+/// never lets a lower level leak into a higher one.
+///
+/// The result is emitted as selection rows on the axes the children act on, so a
+/// `Prioritized` can itself sit inside an `Orthogonal` or another `Prioritized`. Done
+/// when all children are done; failed as soon as one fails. The first child's mode
+/// request wins.
+pub struct Prioritized {
+    children: Vec<Box<dyn Node>>,
+    levels: Vec<Effort>,
+}
+
+impl Prioritized {
+    /// A prioritised combination, `children[0]` highest.
+    pub fn new(children: Vec<Box<dyn Node>>) -> Self {
+        let levels = vec![Effort::new(); children.len()];
+        Prioritized { children, levels }
+    }
+}
+
+/// The command velocity of a strict hierarchy of efforts, highest first.
+pub fn combine_prioritized(levels: &[Effort]) -> AxisVector {
+    let mut s = AxisVector::zeros();
+    let mut null_space = NullSpace::full();
+    for level in levels {
+        let svd = RowSvd::of(level.jacobian());
+        let mut contribution = svd.damped_solve(level.task_velocity());
+        null_space.project(&mut contribution);
+        s += contribution;
+        for v in svd.row_space() {
+            null_space.constrain(v);
+        }
+    }
+    s
+}
+
+impl Node for Prioritized {
+    fn name(&self) -> &'static str {
+        "Prioritized"
+    }
+
+    fn needs(&self) -> Needs {
+        super::union_needs(&self.children)
+    }
+
+    fn start(&mut self, ctx: &TickContext) {
+        super::start_all(&mut self.children, ctx);
+    }
+
+    fn tick(&mut self, ctx: &TickContext, effort: &mut Effort) -> Status {
+        let levels = &mut self.levels;
+        let status = super::all_done(self.children.iter_mut().zip(levels.iter_mut()).map(
+            |(child, level)| {
+                level.clear();
+                child.tick(ctx, level)
+            },
+        ));
+        let s = combine_prioritized(levels);
+        let mut axes = crate::axes::AxisSet::EMPTY;
+        for level in levels.iter() {
+            axes = axes.union(level.axes());
+            if let Some(mode) = level.mode() {
+                effort.request_mode(mode);
+            }
+            if level.overflowed() {
+                effort.flag_overflow();
+            }
+        }
+        for axis in Axis::ALL.into_iter().filter(|&a| axes.contains(a)) {
+            effort.push_axis(axis, s[axis.index()]);
+        }
+        status
+    }
+
+    fn halt(&mut self, ctx: &TickContext) {
+        super::halt_all(&mut self.children, ctx);
+    }
+}

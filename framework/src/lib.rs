@@ -1,0 +1,48 @@
+//! deft-framework: the core of deft, knowing nothing of any particular robot or sensor
+//! physics.
+//!
+//! One control tick: the plant is sensed into [`Percepts`]; detectors turn percepts into
+//! events; the [`Phases`] machine picks the running node; nodes produce an [`Effort`]
+//! each (task Jacobian rows and desired task velocities); combinators ([`Serial`],
+//! [`Prioritized`], [`Orthogonal`]) merge them; the result becomes a [`Command`] for the
+//! plant, and a [`TraceRow`] records the tick. [`Runner`] is that loop; [`Harness`]
+//! unit-tests one node against scripted percepts.
+
+pub mod axes;
+pub mod combinators;
+pub mod command;
+pub mod effort;
+pub mod events;
+pub mod harness;
+pub mod linalg;
+pub mod metrics;
+pub mod needs;
+pub mod node;
+pub mod percepts;
+pub mod phases;
+pub mod plant;
+pub mod runner;
+pub mod sample;
+pub mod time;
+pub mod trace;
+
+pub use axes::{Axis, AxisSet, N_AXES};
+pub use combinators::{Orthogonal, OverlapError, Prioritized, Serial};
+pub use command::{
+    AxisVector, Command, ControlMode, GraspModel, ModeKind, ModeSet, ObjectStiffness,
+};
+pub use effort::{Effort, MAX_TASK_ROWS};
+pub use events::{
+    After, Detector, EventKind, EventMask, ForceAbove, ForceSource, NodeDone, NodeFailed,
+};
+pub use harness::{Harness, Step, run_detector};
+pub use metrics::{Metrics, PhaseEntry};
+pub use needs::{Needs, SensorKind, SensorSet};
+pub use node::{Node, Status, TickContext, TickLog};
+pub use percepts::{FingerPercepts, N_FINGERS, Percepts, ToolState, Wrench};
+pub use phases::{Phase, Phases, PhasesError, Target, Transition};
+pub use plant::{GroundTruth, Plant, PlantSpec, SensorSpec};
+pub use runner::{FailReason, Outcome, RunConfig, Runner};
+pub use sample::{SampleRate, SampledChannel, Stamped};
+pub use time::{Nanos, hertz_to_period, nanos_to_seconds, seconds_to_nanos};
+pub use trace::{PerceptSummary, Trace, TraceRow};

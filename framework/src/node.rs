@@ -1,0 +1,130 @@
+//! The node life cycle: every primitive and combinator is a [`Node`].
+
+use std::cell::Cell;
+
+use crate::effort::Effort;
+use crate::events::EventMask;
+use crate::needs::Needs;
+use crate::percepts::Percepts;
+use crate::time::Nanos;
+
+/// What a node reports after a tick.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
+pub enum Status {
+    /// Still working towards its goal.
+    Running,
+    /// Its goal is met now. For servo primitives this is re-evaluated every tick: a node
+    /// that keeps being ticked after `Done` keeps holding its goal.
+    Done,
+    /// It cannot reach its goal.
+    Failed,
+}
+
+impl Status {
+    /// The name used in traces.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Status::Running => "running",
+            Status::Done => "done",
+            Status::Failed => "failed",
+        }
+    }
+}
+
+/// Per-tick notes that nodes deep in the tree leave for the trace (events that fired,
+/// the active phase). Interior mutability keeps the tick signature `&TickContext`.
+#[derive(Debug, Default)]
+pub struct TickLog {
+    events: Cell<EventMask>,
+    phase: Cell<Option<u16>>,
+}
+
+impl TickLog {
+    /// Forgets the previous tick's notes.
+    pub fn clear(&self) {
+        self.events.set(EventMask::EMPTY);
+        self.phase.set(None);
+    }
+
+    /// Notes that events fired.
+    pub fn note_events(&self, events: EventMask) {
+        self.events.set(self.events.get().union(events));
+    }
+
+    /// Notes the active phase of the root phase machine.
+    pub fn note_phase(&self, index: usize) {
+        self.phase.set(Some(index as u16));
+    }
+
+    /// Events noted this tick.
+    pub fn events(&self) -> EventMask {
+        self.events.get()
+    }
+
+    /// Phase noted this tick.
+    pub fn phase(&self) -> Option<u16> {
+        self.phase.get()
+    }
+}
+
+/// Everything a node may read in one tick.
+#[derive(Clone, Copy, Debug)]
+pub struct TickContext<'a> {
+    /// Simulated time of this control tick.
+    pub now_ns: Nanos,
+    /// Control period: time until the next tick, ns.
+    pub period_ns: Nanos,
+    /// The snapshot sensed at `now_ns`.
+    pub percepts: &'a Percepts,
+    /// Where nodes note events and phases for the trace.
+    pub log: &'a TickLog,
+}
+
+impl TickContext<'_> {
+    /// The control period in seconds (for integrating rates inside primitives).
+    pub fn period_s(&self) -> f64 {
+        crate::time::nanos_to_seconds(self.period_ns)
+    }
+}
+
+/// A unit of behaviour in a task: a primitive (leaf) or a combinator.
+///
+/// The life cycle is `start`, then `tick` once per control period until the node's
+/// parent stops ticking it, then `halt`. A node is only ever ticked between a `start`
+/// and a `halt`, and may be started again after a halt.
+///
+/// Nothing in `tick` may allocate: buffers a node needs are made when it is built.
+pub trait Node: Send {
+    /// The node's kind as written in task files (`Serial`, `MoveTo`, …).
+    fn name(&self) -> &'static str;
+
+    /// Axes, sensors and modes this node (with all its children) needs from a plant.
+    /// Called before a run to check the task against the plant.
+    fn needs(&self) -> Needs;
+
+    /// Called when the node becomes active (entering its phase, or its turn in a
+    /// `Serial`), before its first tick. Latch here whatever the node measures
+    /// relative to its start (initial pose, phase time); reset internal state.
+    fn start(&mut self, ctx: &TickContext);
+
+    /// Called once per control period while active. Reads percepts, appends task rows
+    /// (and optionally a mode request) to `effort`, and reports status. Must not remove
+    /// rows that were there before the call: siblings share the effort.
+    fn tick(&mut self, ctx: &TickContext, effort: &mut Effort) -> Status;
+
+    /// Called when the node stops being active: its phase was left, its `Serial` moved
+    /// on, or the run ended. Release or reset what `start` latched. Always runs before
+    /// the next node in the same slot is started.
+    fn halt(&mut self, ctx: &TickContext);
+
+    /// Names of the phases if this node is a phase machine (used to label traces).
+    fn phase_names(&self) -> Vec<String> {
+        Vec::new()
+    }
+}
+
+impl std::fmt::Debug for dyn Node {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}

@@ -1,0 +1,104 @@
+//! The `Plant` trait: what a simulated robot and world offer a task. A plant sees a task
+//! only through [`Command`]; a task sees a plant only through [`Percepts`].
+
+use nalgebra::{Isometry3, Vector3};
+
+use crate::axes::AxisSet;
+use crate::command::{Command, ModeSet};
+use crate::needs::{Needs, SensorKind, SensorSet};
+use crate::percepts::{N_FINGERS, Percepts};
+use crate::sample::SampleRate;
+use crate::time::Nanos;
+
+/// One sensor of a plant and its timing.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SensorSpec {
+    /// What it senses.
+    pub kind: SensorKind,
+    /// How often, and with what delay.
+    pub rate: SampleRate,
+}
+
+/// What a plant is and offers.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlantSpec {
+    /// The plant's name as written in scenario files.
+    pub name: &'static str,
+    /// Command axes the plant actuates; commands on other axes are dropped.
+    pub actuated: AxisSet,
+    /// Control modes it supports (velocity always).
+    pub modes: ModeSet,
+    /// Its sensors.
+    pub sensors: Vec<SensorSpec>,
+    /// Physics integration step, ns.
+    pub physics_step_ns: Nanos,
+    /// Control period: how often the task is ticked, ns.
+    pub control_period_ns: Nanos,
+}
+
+impl PlantSpec {
+    /// The kinds of sensor the plant carries.
+    pub fn sensor_set(&self) -> SensorSet {
+        SensorSet::of(&self.sensors.iter().map(|s| s.kind).collect::<Vec<_>>())
+    }
+
+    /// What of `needs` this plant cannot provide (empty needs if it provides everything).
+    pub fn missing(&self, needs: Needs) -> Needs {
+        Needs {
+            axes: needs.axes.difference(self.actuated),
+            sensors: needs.sensors.difference(self.sensor_set()),
+            modes: needs.modes.difference(self.modes.union(ModeSet::VELOCITY)),
+        }
+    }
+}
+
+/// The simulation's truth, for metrics and plots (never seen by the task).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GroundTruth {
+    /// True pose of the manipulated object in the base frame, if there is one.
+    pub object_pose_in_base: Option<Isometry3<f64>>,
+    /// True normal contact force at each fingertip, N.
+    pub contact_force_n: [f64; N_FINGERS],
+    /// Net force the hand applies to the object, base frame, N.
+    pub force_on_object_n: Vector3<f64>,
+    /// Net torque the hand applies to the object about its origin, base frame, N·m.
+    pub torque_on_object_nm: Vector3<f64>,
+}
+
+impl Default for GroundTruth {
+    fn default() -> Self {
+        GroundTruth {
+            object_pose_in_base: None,
+            contact_force_n: [0.0; N_FINGERS],
+            force_on_object_n: Vector3::zeros(),
+            torque_on_object_nm: Vector3::zeros(),
+        }
+    }
+}
+
+/// A simulated robot in its world.
+///
+/// The control loop calls, once per control period: `sense`, then (after the task has
+/// ticked) `advance` to the next control time. `reset` starts a run. A plant is
+/// deterministic: the same seed and commands give bit-identical percepts and truth.
+/// Nothing in `sense` or `advance` may allocate.
+pub trait Plant: Send {
+    /// What the plant is and offers.
+    fn spec(&self) -> &PlantSpec;
+
+    /// Puts the world in its initial state at time 0 and seeds every noise source.
+    fn reset(&mut self, seed: u64);
+
+    /// Simulates, at the physics step, from the current time up to `until_ns` while
+    /// applying `command`, sampling sensors as they fall due.
+    fn advance(&mut self, command: &Command, until_ns: Nanos);
+
+    /// Fills `percepts` with the latest delivered sample of every sensor.
+    fn sense(&mut self, percepts: &mut Percepts);
+
+    /// The simulation's truth now.
+    fn ground_truth(&self) -> GroundTruth;
+
+    /// Current simulated time.
+    fn time_ns(&self) -> Nanos;
+}

@@ -1,0 +1,208 @@
+//! The control loop: sense, tick the task, command the plant, record, advance.
+
+use crate::axes::Axis;
+use crate::command::{AxisVector, Command, ControlMode, ModeKind, ModeSet};
+use crate::effort::Effort;
+use crate::node::{Node, Status, TickContext, TickLog};
+use crate::percepts::Percepts;
+use crate::plant::Plant;
+use crate::time::Nanos;
+use crate::trace::{PerceptSummary, Trace, TraceRow};
+
+/// How long to run and with which seed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RunConfig {
+    /// Simulated time after which an unfinished task times out, ns.
+    pub duration_ns: Nanos,
+    /// Seed for every noise source of the plant.
+    pub seed: u64,
+}
+
+/// Why a run failed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub enum FailReason {
+    /// The task's root node reported `Failed` (a `Fail` target, a guard, an unhandled
+    /// node failure).
+    Task,
+    /// The task asked for a control mode the plant does not support.
+    UnsupportedMode(ModeKind),
+    /// The task produced more rows than an effort holds.
+    EffortOverflow,
+    /// The task produced a NaN or infinite command.
+    NonFiniteCommand,
+}
+
+/// How a run ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub enum Outcome {
+    /// The task succeeded.
+    Succeeded,
+    /// The task failed.
+    Failed(FailReason),
+    /// The duration ran out with the task still running.
+    TimedOut,
+}
+
+impl std::fmt::Display for Outcome {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Outcome::Succeeded => f.write_str("succeeded"),
+            Outcome::TimedOut => f.write_str("timed out"),
+            Outcome::Failed(FailReason::Task) => f.write_str("failed"),
+            Outcome::Failed(FailReason::UnsupportedMode(m)) => {
+                write!(f, "failed: the plant does not support mode {}", m.name())
+            }
+            Outcome::Failed(FailReason::EffortOverflow) => {
+                write!(
+                    f,
+                    "failed: more than {} task rows in one tick",
+                    crate::effort::MAX_TASK_ROWS
+                )
+            }
+            Outcome::Failed(FailReason::NonFiniteCommand) => {
+                f.write_str("failed: non-finite command")
+            }
+        }
+    }
+}
+
+/// One run of a task on a plant, a control tick at a time.
+///
+/// [`Runner::new`] does all the allocating (the trace buffer, the plant reset, the
+/// root's start); [`Runner::step`] then allocates nothing.
+pub struct Runner<'a> {
+    plant: &'a mut dyn Plant,
+    root: &'a mut dyn Node,
+    percepts: Percepts,
+    effort: Effort,
+    log: TickLog,
+    now_ns: Nanos,
+    end_ns: Nanos,
+    period_ns: Nanos,
+    actuated: crate::axes::AxisSet,
+    modes: ModeSet,
+    trace: Trace,
+    outcome: Option<Outcome>,
+}
+
+impl<'a> Runner<'a> {
+    /// Resets the plant with the seed, senses at time 0 and starts the root node.
+    pub fn new(plant: &'a mut dyn Plant, root: &'a mut dyn Node, config: RunConfig) -> Self {
+        plant.reset(config.seed);
+        let spec = plant.spec();
+        let period_ns = spec.control_period_ns.max(1);
+        let (actuated, modes) = (spec.actuated, spec.modes.union(ModeSet::VELOCITY));
+        let ticks = config.duration_ns.div_ceil(period_ns) as usize + 1;
+        let trace = Trace::with_capacity(root.phase_names(), ticks);
+        let mut percepts = Percepts::default();
+        plant.sense(&mut percepts);
+        let log = TickLog::default();
+        root.start(&TickContext {
+            now_ns: 0,
+            period_ns,
+            percepts: &percepts,
+            log: &log,
+        });
+        Runner {
+            plant,
+            root,
+            percepts,
+            effort: Effort::new(),
+            log,
+            now_ns: 0,
+            end_ns: config.duration_ns,
+            period_ns,
+            actuated,
+            modes,
+            trace,
+            outcome: None,
+        }
+    }
+
+    /// Runs one control tick; returns the outcome once the run has ended.
+    pub fn step(&mut self) -> Option<Outcome> {
+        if self.outcome.is_some() {
+            return self.outcome;
+        }
+        self.effort.clear();
+        self.log.clear();
+        self.percepts.time_ns = self.now_ns;
+        let ctx = TickContext {
+            now_ns: self.now_ns,
+            period_ns: self.period_ns,
+            percepts: &self.percepts,
+            log: &self.log,
+        };
+        let status = self.root.tick(&ctx, &mut self.effort);
+        let (command, fault) = self.command();
+        self.trace.record(TraceRow {
+            time_ns: self.now_ns,
+            phase: self.log.phase(),
+            events: self.log.events(),
+            status,
+            command: command.velocity,
+            mode: command.mode.kind(),
+            percepts: PerceptSummary::of(&self.percepts),
+            truth: self.plant.ground_truth(),
+        });
+        let next_ns = self.now_ns + self.period_ns;
+        let outcome = match (status, fault) {
+            (Status::Done, _) => Some(Outcome::Succeeded),
+            (Status::Failed, _) => Some(Outcome::Failed(FailReason::Task)),
+            (_, Some(reason)) => Some(Outcome::Failed(reason)),
+            _ if next_ns >= self.end_ns => Some(Outcome::TimedOut),
+            _ => None,
+        };
+        if outcome.is_some() {
+            self.root.halt(&ctx);
+            self.outcome = outcome;
+            return outcome;
+        }
+        self.plant.advance(&command, next_ns);
+        self.now_ns = next_ns;
+        self.plant.sense(&mut self.percepts);
+        None
+    }
+
+    /// Runs until the task ends or times out.
+    pub fn run(mut self) -> (Outcome, Trace) {
+        loop {
+            if let Some(outcome) = self.step() {
+                return (outcome, self.trace);
+            }
+        }
+    }
+
+    /// The trace so far.
+    pub fn trace(&self) -> &Trace {
+        &self.trace
+    }
+
+    /// Current simulated time.
+    pub fn now_ns(&self) -> Nanos {
+        self.now_ns
+    }
+
+    /// Turns the root's effort into a command the plant can carry out; a fault stops
+    /// the run rather than sending the plant something it cannot do.
+    fn command(&self) -> (Command, Option<FailReason>) {
+        let mut velocity: AxisVector = self.effort.solve();
+        for axis in Axis::ALL {
+            if !self.actuated.contains(axis) {
+                velocity[axis.index()] = 0.0;
+            }
+        }
+        let mode = self.effort.mode().unwrap_or(ControlMode::Velocity);
+        let fault = if self.effort.overflowed() {
+            Some(FailReason::EffortOverflow)
+        } else if !velocity.iter().all(|v| v.is_finite()) {
+            velocity = AxisVector::zeros();
+            Some(FailReason::NonFiniteCommand)
+        } else if !self.modes.contains(mode.kind()) {
+            Some(FailReason::UnsupportedMode(mode.kind()))
+        } else {
+            None
+        };
+        (Command { velocity, mode }, fault)
+    }
+}
