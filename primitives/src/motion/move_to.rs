@@ -1,0 +1,89 @@
+//! `MoveTo`: servo the tool origin to a point in the base frame.
+
+use deft_framework::{AxisSet, Effort, Needs, Node, SensorKind, Status, TickContext};
+use nalgebra::Vector3;
+
+/// Drives the tool origin to `target_in_base` with the proportional law
+/// `ṗ = gain · (target − p)` on the three base-frame directions, expressed as three task
+/// rows over `vx vy vz` (so it composes with other tasks under `Prioritized`).
+/// Done while within `tolerance_m`; keeps servoing after that, so it holds the point.
+/// Without a tool-pose sample yet it asks for nothing and keeps running.
+#[derive(Clone, Debug)]
+pub struct MoveTo {
+    /// Goal for the tool origin, base frame, m.
+    pub target_in_base: Vector3<f64>,
+    /// Proportional gain, 1/s.
+    pub gain: f64,
+    /// Distance under which the goal counts as met, m.
+    pub tolerance_m: f64,
+}
+
+impl Node for MoveTo {
+    fn name(&self) -> &'static str {
+        "MoveTo"
+    }
+
+    fn needs(&self) -> Needs {
+        Needs::new(AxisSet::TRANSLATION, &[SensorKind::ToolPose])
+    }
+
+    fn start(&mut self, _: &TickContext) {}
+
+    fn tick(&mut self, ctx: &TickContext, effort: &mut Effort) -> Status {
+        let Some(tool) = super::tool(ctx.percepts) else {
+            return Status::Running;
+        };
+        let error = self.target_in_base - tool.pose_in_base.translation.vector;
+        for axis in [Vector3::x(), Vector3::y(), Vector3::z()] {
+            effort.push_row(
+                super::linear_row(&tool, &axis),
+                self.gain * error.dot(&axis),
+            );
+        }
+        if error.norm() <= self.tolerance_m {
+            Status::Done
+        } else {
+            Status::Running
+        }
+    }
+
+    fn halt(&mut self, _: &TickContext) {}
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use deft_framework::{Axis, Harness};
+
+    #[test]
+    fn commands_the_base_frame_error_through_the_tool_rotation() {
+        let node = MoveTo {
+            target_in_base: Vector3::new(0.1, 0.0, 0.0),
+            gain: 2.0,
+            tolerance_m: 0.001,
+        };
+        let mut h = Harness::new(node, 10_000_000);
+        // Tool yawed by +90°: base +x is tool −y.
+        let p = super::super::percepts_at(Vector3::zeros(), std::f64::consts::FRAC_PI_2);
+        let step = h.tick(&p);
+        assert_eq!(step.status, Status::Running);
+        let s = step.effort.solve();
+        approx::assert_abs_diff_eq!(s[Axis::Vx.index()], 0.0, epsilon = 1e-12);
+        approx::assert_abs_diff_eq!(s[Axis::Vy.index()], -0.2, epsilon = 1e-12);
+        approx::assert_abs_diff_eq!(s[Axis::Vz.index()], 0.0, epsilon = 1e-12);
+    }
+
+    #[test]
+    fn done_within_tolerance_and_idle_without_pose() {
+        let node = MoveTo {
+            target_in_base: Vector3::new(0.1, 0.2, 0.3),
+            gain: 1.0,
+            tolerance_m: 0.001,
+        };
+        let mut h = Harness::new(node, 10_000_000);
+        let none = h.tick(&deft_framework::Percepts::default());
+        assert_eq!((none.status, none.effort.len()), (Status::Running, 0));
+        let near = super::super::percepts_at(Vector3::new(0.1005, 0.2, 0.3), 0.0);
+        assert_eq!(h.tick(&near).status, Status::Done);
+    }
+}
