@@ -92,6 +92,7 @@ impl Effort {
         EffortMark {
             n_rows: self.n_rows,
             mode: self.mode,
+            overflowed: self.overflowed,
         }
     }
 
@@ -100,6 +101,7 @@ impl Effort {
     pub fn rewind(&mut self, mark: EffortMark) {
         self.n_rows = mark.n_rows.min(self.n_rows);
         self.mode = mark.mode;
+        self.overflowed = mark.overflowed;
     }
 
     /// Appends every row of `other`; the mode request of `self` wins if both have one.
@@ -156,6 +158,7 @@ impl Effort {
 pub struct EffortMark {
     n_rows: usize,
     mode: Option<ControlMode>,
+    overflowed: bool,
 }
 
 #[cfg(test)]

@@ -64,10 +64,9 @@ impl RowSvd {
                     let (bi, bj) = (b[i], b[j]);
                     b[i] = bi * c - bj * s;
                     b[j] = bi * s + bj * c;
-                    for r in 0..k {
-                        let (ui, uj) = (u[i][r], u[j][r]);
-                        u[i][r] = c * ui - s * uj;
-                        u[j][r] = s * ui + c * uj;
+                    let (head, tail) = u.split_at_mut(j);
+                    for (ui, uj) in head[i][..k].iter_mut().zip(&mut tail[0][..k]) {
+                        (*ui, *uj) = (c * *ui - s * *uj, s * *ui + c * *uj);
                     }
                 }
             }
@@ -155,6 +154,11 @@ impl NullSpace {
     /// Dimension of the constrained row space.
     pub fn constrained_dim(&self) -> usize {
         self.n
+    }
+
+    /// The orthonormal basis of the constrained row space.
+    pub fn basis(&self) -> &[AxisVector] {
+        &self.basis[..self.n]
     }
 
     /// Removes from `x` its components along the constrained directions.

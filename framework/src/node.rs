@@ -51,9 +51,13 @@ impl TickLog {
         self.events.set(self.events.get().union(events));
     }
 
-    /// Notes the active phase of the root phase machine.
+    /// Notes the active phase of the root phase machine. The first note of a tick wins:
+    /// an outer machine notes before it ticks its node, so a phase machine nested inside
+    /// a phase cannot relabel the root's phase.
     pub fn note_phase(&self, index: usize) {
-        self.phase.set(Some(index as u16));
+        if self.phase.get().is_none() {
+            self.phase.set(Some(index as u16));
+        }
     }
 
     /// Events noted this tick.

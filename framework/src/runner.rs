@@ -119,7 +119,9 @@ impl<'a> Runner<'a> {
         }
     }
 
-    /// Runs one control tick; returns the outcome once the run has ended.
+    /// Runs one control tick; returns the outcome once the run has ended. The tick that
+    /// ends the run (done, failed, or the last before the duration) is recorded but its
+    /// command is not applied: the run stops at that tick's time.
     pub fn step(&mut self) -> Option<Outcome> {
         if self.outcome.is_some() {
             return self.outcome;
@@ -187,16 +189,18 @@ impl<'a> Runner<'a> {
     /// the run rather than sending the plant something it cannot do.
     fn command(&self) -> (Command, Option<FailReason>) {
         let mut velocity: AxisVector = self.effort.solve();
+        // Checked before masking: a NaN on an axis the plant lacks is still a bug in
+        // the task, not something to drop silently.
+        let finite = velocity.iter().all(|v| v.is_finite());
         for axis in Axis::ALL {
-            if !self.actuated.contains(axis) {
+            if !self.actuated.contains(axis) || !finite {
                 velocity[axis.index()] = 0.0;
             }
         }
         let mode = self.effort.mode().unwrap_or(ControlMode::Velocity);
         let fault = if self.effort.overflowed() {
             Some(FailReason::EffortOverflow)
-        } else if !velocity.iter().all(|v| v.is_finite()) {
-            velocity = AxisVector::zeros();
+        } else if !finite {
             Some(FailReason::NonFiniteCommand)
         } else if !self.modes.contains(mode.kind()) {
             Some(FailReason::UnsupportedMode(mode.kind()))

@@ -20,7 +20,9 @@ pub fn seconds_to_nanos(seconds: f64) -> Option<Nanos> {
 
 /// Converts nanoseconds to seconds.
 pub fn nanos_to_seconds(nanos: Nanos) -> f64 {
-    nanos as f64 * 1e-9
+    // Division, not multiplication by 1e-9: exact to the nearest double below 2⁵³ ns,
+    // so a 30 ms tick reads 0.03, not 0.030000000000000002.
+    nanos as f64 / NANOS_PER_SECOND as f64
 }
 
 /// Converts a rate in hertz to a period in nanoseconds (`None` if the rate is not

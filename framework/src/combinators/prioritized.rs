@@ -1,6 +1,5 @@
 //! `Prioritized`: a strict hierarchy of tasks, first child highest (§4.2.4, eq 4.7).
 
-use crate::axes::Axis;
 use crate::command::AxisVector;
 use crate::effort::Effort;
 use crate::linalg::{NullSpace, RowSvd};
@@ -25,8 +24,10 @@ use crate::node::{Node, Status, TickContext};
 /// exactly. The null-space projector is built from the undamped row space, so damping
 /// never lets a lower level leak into a higher one.
 ///
-/// The result is emitted as selection rows on the axes the children act on, so a
-/// `Prioritized` can itself sit inside an `Orthogonal` or another `Prioritized`. Done
+/// The result is emitted as task rows along an orthonormal basis `qᵢ` of every direction
+/// the hierarchy constrains, with desired velocities `qᵢ·s`: solving them alone gives
+/// back `s` exactly, and a parent (an `Orthogonal`, or another `Prioritized` with this
+/// one as a level) sees exactly the directions constrained here and no others. Done
 /// when all children are done; failed as soon as one fails. The first child's mode
 /// request wins.
 pub struct Prioritized {
@@ -42,8 +43,9 @@ impl Prioritized {
     }
 }
 
-/// The command velocity of a strict hierarchy of efforts, highest first.
-pub fn combine_prioritized(levels: &[Effort]) -> AxisVector {
+/// The command velocity of a strict hierarchy of efforts, highest first, and the
+/// orthonormal basis of every direction the hierarchy constrains (`s` lies in its span).
+pub fn combine_prioritized(levels: &[Effort]) -> (AxisVector, NullSpace) {
     let mut s = AxisVector::zeros();
     let mut null_space = NullSpace::full();
     for level in levels {
@@ -55,7 +57,7 @@ pub fn combine_prioritized(levels: &[Effort]) -> AxisVector {
             null_space.constrain(v);
         }
     }
-    s
+    (s, null_space)
 }
 
 impl Node for Prioritized {
@@ -79,10 +81,8 @@ impl Node for Prioritized {
                 child.tick(ctx, level)
             },
         ));
-        let s = combine_prioritized(levels);
-        let mut axes = crate::axes::AxisSet::EMPTY;
+        let (s, constrained) = combine_prioritized(levels);
         for level in levels.iter() {
-            axes = axes.union(level.axes());
             if let Some(mode) = level.mode() {
                 effort.request_mode(mode);
             }
@@ -90,8 +90,8 @@ impl Node for Prioritized {
                 effort.flag_overflow();
             }
         }
-        for axis in Axis::ALL.into_iter().filter(|&a| axes.contains(a)) {
-            effort.push_axis(axis, s[axis.index()]);
+        for q in constrained.basis() {
+            effort.push_row(*q, q.dot(&s));
         }
         status
     }
