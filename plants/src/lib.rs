@@ -1,1 +1,12 @@
-//! placeholder
+//! deft-plants: simulated robots, worlds and sensor physics for deft.
+//!
+//! - [`integrator`]: the tool frame as a velocity integrator with a parallel-jaw grip
+//!   and a rigid box, for the framework's tests and first examples.
+//! - [`geometry`]: the one place where nalgebra types cross into parry's.
+//! - [`noise`]: seeded sensor noise and quantisation shared by every plant.
+
+#![warn(missing_docs)]
+
+pub mod geometry;
+pub mod integrator;
+pub mod noise;

@@ -1,0 +1,75 @@
+//! The control path allocates nothing: `advance` and `sense` of the integrator plant,
+//! through a whole close–squeeze–lift–release cycle, under a counting allocator.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+use deft_framework::{Axis, AxisVector, Command, ControlMode, Percepts, Plant};
+use deft_plants::integrator::{IntegratorConfig, IntegratorPlant};
+
+/// Counts allocations made by the current thread (other test threads do not interfere).
+struct Counting;
+
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.with(|n| n.set(n.get() + 1));
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.with(|n| n.set(n.get() + 1));
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
+
+#[test]
+fn advance_and_sense_do_not_allocate() {
+    let mut config = IntegratorConfig {
+        contact_damping_n_s_per_m: 10.0,
+        ..IntegratorConfig::default()
+    };
+    config.tool_pose_sensor.position_noise_sigma_m = 1e-4;
+    let mut plant = IntegratorPlant::new(config).unwrap();
+    let mut percepts = Percepts::default();
+    let command = |axis: Axis, v: f64| {
+        let mut velocity = AxisVector::zeros();
+        velocity[axis.index()] = v;
+        Command {
+            velocity,
+            mode: ControlMode::Velocity,
+        }
+    };
+    let script = [
+        (command(Axis::Grip, -0.01), 2_100),
+        (command(Axis::Vz, -0.02), 1_000),
+        (command(Axis::Grip, 0.01), 200),
+    ];
+    assert!(allocations() > 0, "the counter sees the plant being built");
+    let before = allocations();
+    let (mut t_ns, mut lifted) = (0, false);
+    for (cmd, ms) in script {
+        for _ in 0..ms / 10 {
+            t_ns += 10_000_000;
+            plant.advance(&cmd, t_ns);
+            plant.sense(&mut percepts);
+            std::hint::black_box(plant.ground_truth());
+            lifted |= plant.is_lifting();
+        }
+    }
+    assert_eq!(allocations() - before, 0);
+    assert!(lifted, "the script exercises holding");
+    assert!(!plant.is_holding() && percepts.tool.is_some());
+}
