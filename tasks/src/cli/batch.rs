@@ -1,0 +1,129 @@
+//! Running many scenarios at once: a smol executor drives each run on its blocking
+//! pool, at most one run per core, and results come back in the order asked.
+
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use crate::evaluate::{RunReport, run};
+use crate::load::Diagnostics;
+use crate::scenario::load_scenario;
+
+/// Every `*.scenario.ron` under `paths` (a file is taken as it is), sorted, or the
+/// paths that do not exist.
+pub fn collect_scenarios(paths: &[PathBuf]) -> Result<Vec<PathBuf>, Vec<PathBuf>> {
+    let mut found = Vec::new();
+    let mut missing = Vec::new();
+    for p in paths {
+        if p.is_dir() {
+            walk(p, &mut found);
+        } else if p.is_file() {
+            found.push(p.clone());
+        } else {
+            missing.push(p.clone());
+        }
+    }
+    if !missing.is_empty() {
+        return Err(missing);
+    }
+    found.sort();
+    found.dedup();
+    Ok(found)
+}
+
+fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let path = entry.path();
+        if path.is_dir() {
+            walk(&path, out);
+        } else if path.to_string_lossy().ends_with(".scenario.ron") {
+            out.push(path);
+        }
+    }
+}
+
+/// Loads and runs a scenario.
+pub fn load_and_run(path: &Path) -> Result<RunReport, Diagnostics> {
+    let mut scenario = load_scenario(path)?;
+    Ok(run(&mut scenario, None))
+}
+
+/// Loads and runs every scenario concurrently; results in the order of `paths`.
+pub fn run_all(paths: &[PathBuf]) -> Vec<Result<RunReport, Diagnostics>> {
+    let workers = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let permits = Arc::new(smol::lock::Semaphore::new(workers));
+    let mut progress = Progress::new(paths.len());
+    let results = smol::block_on(async {
+        let tasks: Vec<_> = paths
+            .iter()
+            .cloned()
+            .map(|path| {
+                let permits = permits.clone();
+                smol::spawn(async move {
+                    let _permit = permits.acquire_arc().await;
+                    smol::unblock(move || load_and_run(&path)).await
+                })
+            })
+            .collect();
+        let mut results = Vec::with_capacity(tasks.len());
+        for task in tasks {
+            results.push(task.await);
+            progress.advance();
+        }
+        results
+    });
+    progress.finish();
+    results
+}
+
+/// A progress bar on standard error, only when it is a terminal.
+struct Progress {
+    total: usize,
+    done: usize,
+    shown: bool,
+}
+
+impl Progress {
+    fn new(total: usize) -> Self {
+        let shown = std::io::stderr().is_terminal() && total > 1;
+        let p = Progress {
+            total,
+            done: 0,
+            shown,
+        };
+        p.draw();
+        p
+    }
+
+    fn advance(&mut self) {
+        self.done += 1;
+        self.draw();
+    }
+
+    fn draw(&self) {
+        if !self.shown {
+            return;
+        }
+        const WIDTH: usize = 30;
+        let filled = WIDTH * self.done / self.total.max(1);
+        let mut err = std::io::stderr();
+        let _ = write!(
+            err,
+            "\r[{}{}] {}/{} scenarios",
+            "#".repeat(filled),
+            "-".repeat(WIDTH - filled),
+            self.done,
+            self.total
+        );
+        let _ = err.flush();
+    }
+
+    fn finish(&self) {
+        if self.shown {
+            let _ = write!(std::io::stderr(), "\r{}\r", " ".repeat(60));
+        }
+    }
+}

@@ -1,0 +1,111 @@
+//! The `deft` command-line program.
+
+mod batch;
+mod check;
+mod list;
+mod reproduce;
+mod run;
+mod summary;
+mod test;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// Exit codes of `deft`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Exit {
+    /// Everything succeeded.
+    Ok = 0,
+    /// A task failed or an expectation or thesis band was not met.
+    Failed = 1,
+    /// Bad input: a malformed or impossible file, an unknown name, a bad argument.
+    BadInput = 2,
+}
+
+impl From<Exit> for ExitCode {
+    fn from(e: Exit) -> ExitCode {
+        ExitCode::from(e as u8)
+    }
+}
+
+/// deft: compose vision and touch primitives into manipulation tasks and run them
+/// against simulated robots.
+#[derive(Debug, Parser)]
+#[command(name = "deft", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Run one scenario and print a summary.
+    Run {
+        /// The scenario file (`*.scenario.ron`).
+        scenario: PathBuf,
+        /// Write every tick to this file: `.csv` or `.jsonl`.
+        #[arg(long, value_name = "FILE")]
+        trace: Option<PathBuf>,
+        /// Print the summary as JSON.
+        #[arg(long)]
+        json: bool,
+        /// Use this seed instead of the scenario's.
+        #[arg(long)]
+        seed: Option<u64>,
+    },
+    /// Validate a task or scenario file and say what it found.
+    Check {
+        /// The file.
+        file: PathBuf,
+        /// For a task file: also check it against this plant.
+        #[arg(long, value_name = "NAME")]
+        plant: Option<String>,
+    },
+    /// Run every scenario under the paths and check its expectations.
+    Test {
+        /// Scenario files or folders (searched for `*.scenario.ron`).
+        #[arg(required = true)]
+        paths: Vec<PathBuf>,
+    },
+    /// Print every node, event, plant and expectation with its fields.
+    List,
+    /// Run the shipped scenarios that reproduce thesis results; one row per quantity.
+    Reproduce {
+        /// Only rows whose figure or scenario contains this text.
+        filter: Option<String>,
+        /// Print a JSON array of rows.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+/// Runs `deft` with the process's arguments.
+pub fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() {
+                Exit::BadInput
+            } else {
+                Exit::Ok
+            }
+            .into();
+        }
+    };
+    let exit = match cli.command {
+        Command::Run {
+            scenario,
+            trace,
+            json,
+            seed,
+        } => run::run(&scenario, trace.as_deref(), json, seed),
+        Command::Check { file, plant } => check::check(&file, plant.as_deref()),
+        Command::Test { paths } => test::test(&paths),
+        Command::List => list::list(),
+        Command::Reproduce { filter, json } => reproduce::reproduce(filter.as_deref(), json),
+    };
+    exit.into()
+}

@@ -1,0 +1,93 @@
+//! `deft reproduce`.
+
+use std::path::PathBuf;
+
+use super::Exit;
+use super::batch::{collect_scenarios, run_all};
+use crate::evaluate::ThesisRow;
+
+/// The folder of shipped scenarios: `tasks/library` under the current folder if there
+/// is one (a checkout), else the one this program was built from.
+pub fn library() -> PathBuf {
+    let local = PathBuf::from("tasks/library");
+    if local.is_dir() {
+        local
+    } else {
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("library")
+    }
+}
+
+fn matches(row: &ThesisRow, filter: Option<&str>) -> bool {
+    filter.is_none_or(|f| {
+        let f = f.to_lowercase();
+        row.figure.to_lowercase().contains(&f) || row.scenario.to_lowercase().contains(&f)
+    })
+}
+
+/// Runs the shipped scenarios that reproduce thesis results and prints their rows.
+pub fn reproduce(filter: Option<&str>, json: bool) -> Exit {
+    let library = library();
+    let scenarios = match collect_scenarios(std::slice::from_ref(&library)) {
+        Ok(s) => s,
+        Err(_) => {
+            eprintln!(
+                "error: the scenario library {} is missing",
+                library.display()
+            );
+            return Exit::BadInput;
+        }
+    };
+    let mut rows = Vec::new();
+    let mut bad_input = false;
+    for (path, result) in scenarios.iter().zip(run_all(&scenarios)) {
+        match result {
+            Ok(report) => rows.extend(
+                report
+                    .thesis_rows
+                    .into_iter()
+                    .filter(|r| matches(r, filter)),
+            ),
+            Err(d) => {
+                bad_input = true;
+                eprintln!("error in {}:\n{d}", path.display());
+            }
+        }
+    }
+    if rows.is_empty() && !bad_input {
+        eprintln!("error: no thesis rows match `{}`", filter.unwrap_or(""));
+        return Exit::BadInput;
+    }
+    if json {
+        match serde_json::to_string_pretty(&rows) {
+            Ok(text) => println!("{text}"),
+            Err(e) => {
+                eprintln!("error: {e}");
+                return Exit::Failed;
+            }
+        }
+    } else {
+        println!(
+            "{:<10} {:<22} {:<40} {:>12} {:>12} {:>16}  result",
+            "figure", "scenario", "quantity", "thesis", "deft", "band"
+        );
+        for r in &rows {
+            println!(
+                "{:<10} {:<22} {:<40} {:>12} {:>12.4} {:>16}  {}",
+                r.figure,
+                r.scenario,
+                r.quantity,
+                r.thesis,
+                r.measured,
+                r.band,
+                if r.pass { "pass" } else { "FAIL" }
+            );
+        }
+    }
+    if bad_input {
+        Exit::BadInput
+    } else if rows.iter().all(|r| r.pass) {
+        Exit::Ok
+    } else {
+        Exit::Failed
+    }
+}

@@ -1,0 +1,60 @@
+//! `deft test`.
+
+use std::path::PathBuf;
+
+use super::Exit;
+use super::batch::{collect_scenarios, run_all};
+
+/// Runs every scenario under `paths` and checks its expectations.
+pub fn test(paths: &[PathBuf]) -> Exit {
+    let scenarios = match collect_scenarios(paths) {
+        Ok(s) => s,
+        Err(missing) => {
+            for m in missing {
+                eprintln!("error: no such file or folder: {}", m.display());
+            }
+            return Exit::BadInput;
+        }
+    };
+    let (mut passed, mut failed, mut bad_input) = (0, 0, false);
+    for (path, result) in scenarios.iter().zip(run_all(&scenarios)) {
+        match result {
+            Err(d) => {
+                failed += 1;
+                bad_input = true;
+                println!("ERROR {}", path.display());
+                eprintln!("{d}");
+            }
+            Ok(report) => {
+                let ok = report.passed();
+                if ok {
+                    passed += 1;
+                } else {
+                    failed += 1;
+                }
+                println!(
+                    "{} {} ({}): {} at {:.3} s",
+                    if ok { "PASS " } else { "FAIL " },
+                    report.scenario,
+                    path.display(),
+                    report.outcome,
+                    report.metrics.end_time_s
+                );
+                for e in report.expectations.iter().filter(|e| !e.pass) {
+                    println!(
+                        "        expected {}, measured {}",
+                        e.expectation, e.measured
+                    );
+                }
+            }
+        }
+    }
+    println!("{passed} passed, {failed} failed");
+    if bad_input {
+        Exit::BadInput
+    } else if failed > 0 {
+        Exit::Failed
+    } else {
+        Exit::Ok
+    }
+}

@@ -1,0 +1,205 @@
+//! Running a scenario and judging it: outcome, metrics, expectations, thesis rows.
+
+use std::time::Instant;
+
+use deft_framework::{Metrics, Outcome, RunConfig, Runner, Trace, seconds_to_nanos};
+use serde::Serialize;
+
+use crate::scenario::LoadedScenario;
+use crate::spec::{BandSpec, Expectation, MetricSpec};
+
+/// One expectation, judged.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ExpectationResult {
+    /// The expectation as a person reads it.
+    pub expectation: String,
+    /// What was measured, as a person reads it.
+    pub measured: String,
+    /// Whether it held.
+    pub pass: bool,
+}
+
+/// One row of `deft reproduce`: a thesis value beside deft's.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ThesisRow {
+    /// Figure or table, as the thesis writes it.
+    pub figure: String,
+    /// The scenario that measured it.
+    pub scenario: String,
+    /// What is compared.
+    pub quantity: String,
+    /// The thesis's value.
+    pub thesis: String,
+    /// deft's value (null in JSON if it could not be measured).
+    pub measured: f64,
+    /// The band it is held to.
+    pub band: String,
+    /// Whether the measurement is inside the band.
+    pub pass: bool,
+}
+
+/// Everything a run produced.
+pub struct RunReport {
+    /// The scenario's name.
+    pub scenario: String,
+    /// The seed used.
+    pub seed: u64,
+    /// The plant's name.
+    pub plant: &'static str,
+    /// How it ended.
+    pub outcome: Outcome,
+    /// Every tick.
+    pub trace: Trace,
+    /// What was measured.
+    pub metrics: Metrics,
+    /// The scenario's expectations, judged.
+    pub expectations: Vec<ExpectationResult>,
+    /// The thesis rows it reproduces.
+    pub thesis_rows: Vec<ThesisRow>,
+    /// Wall-clock time of the run, s.
+    pub wall_time_s: f64,
+}
+
+impl RunReport {
+    /// Whether every expectation held (with none, whether the task succeeded).
+    pub fn passed(&self) -> bool {
+        if self.expectations.is_empty() {
+            self.outcome == Outcome::Succeeded
+        } else {
+            self.expectations.iter().all(|e| e.pass)
+        }
+    }
+}
+
+/// Runs a loaded scenario (with `seed` instead of the file's, if given).
+pub fn run(scenario: &mut LoadedScenario, seed: Option<u64>) -> RunReport {
+    let seed = seed.unwrap_or(scenario.spec.seed);
+    // Checked positive and finite at load; the fallback only guards a huge value.
+    let duration_ns = seconds_to_nanos(scenario.spec.duration).unwrap_or(u64::MAX / 4);
+    let plant_name = scenario.plant.spec().name;
+    let started = Instant::now();
+    let runner = Runner::new(
+        scenario.plant.as_mut(),
+        scenario.root.as_mut(),
+        RunConfig { duration_ns, seed },
+    );
+    let (outcome, trace) = runner.run();
+    let wall_time_s = started.elapsed().as_secs_f64();
+    let metrics = Metrics::of(&trace);
+    let expectations = scenario
+        .spec
+        .expect
+        .iter()
+        .map(|e| judge(e, outcome, &metrics))
+        .collect();
+    let thesis_rows = scenario
+        .spec
+        .reproduces
+        .iter()
+        .map(|row| {
+            let measured = metric(&row.metric, &metrics);
+            ThesisRow {
+                figure: row.figure.clone(),
+                scenario: scenario.spec.name.clone(),
+                quantity: row.quantity.clone(),
+                thesis: row.thesis.clone(),
+                measured,
+                band: row.band.to_string(),
+                pass: row.band.contains(measured),
+            }
+        })
+        .collect();
+    RunReport {
+        scenario: scenario.spec.name.clone(),
+        seed,
+        plant: plant_name,
+        outcome,
+        trace,
+        metrics,
+        expectations,
+        thesis_rows,
+        wall_time_s,
+    }
+}
+
+/// The value of a metric (NaN if the run did not produce it).
+pub fn metric(m: &MetricSpec, metrics: &Metrics) -> f64 {
+    match m {
+        MetricSpec::EndTime => metrics.end_time_s,
+        MetricSpec::PhaseEntered(name) => metrics.phase_entered_s(name).unwrap_or(f64::NAN),
+        MetricSpec::PeakObjectForce => metrics.peak_object_force_n,
+        MetricSpec::PeakObjectTorque => metrics.peak_object_torque_nm,
+        MetricSpec::PeakGraspForce => metrics.peak_grasp_force_n,
+        MetricSpec::FinalGraspForce => metrics.final_grasp_force_n,
+        MetricSpec::ObjectLift => metrics.object_lift_m,
+        MetricSpec::FinalObjectYaw => metrics.final_object_yaw_deg,
+    }
+}
+
+fn judge(e: &Expectation, outcome: Outcome, m: &Metrics) -> ExpectationResult {
+    let band = |expectation: String, value: f64, unit: &str, band: BandSpec| ExpectationResult {
+        expectation,
+        measured: format!("{value:.4} {unit}").trim_end().to_owned(),
+        pass: band.contains(value),
+    };
+    let outcome_is = |want: &str, pass: bool| ExpectationResult {
+        expectation: want.to_owned(),
+        measured: outcome.to_string(),
+        pass,
+    };
+    match e {
+        Expectation::Succeeded => outcome_is("Succeeded", outcome == Outcome::Succeeded),
+        Expectation::Failed => outcome_is("Failed", matches!(outcome, Outcome::Failed(_))),
+        Expectation::TimedOut => outcome_is("TimedOut", outcome == Outcome::TimedOut),
+        Expectation::PhaseReached(name) => {
+            let at = m.phase_entered_s(name);
+            ExpectationResult {
+                expectation: format!("PhaseReached({name:?})"),
+                measured: at.map_or("never entered".into(), |t| format!("entered at {t:.3} s")),
+                pass: at.is_some(),
+            }
+        }
+        Expectation::FinishedWithin(s) => band(
+            format!("FinishedWithin({s} s)"),
+            m.end_time_s,
+            "s",
+            BandSpec::AtMost(*s),
+        ),
+        Expectation::PeakObjectForceBelow(x) => band(
+            format!("PeakObjectForceBelow({x} N)"),
+            m.peak_object_force_n,
+            "N",
+            BandSpec::AtMost(*x),
+        ),
+        Expectation::PeakObjectTorqueBelow(x) => band(
+            format!("PeakObjectTorqueBelow({x} N·m)"),
+            m.peak_object_torque_nm,
+            "N·m",
+            BandSpec::AtMost(*x),
+        ),
+        Expectation::PeakGraspForceBelow(x) => band(
+            format!("PeakGraspForceBelow({x} N)"),
+            m.peak_grasp_force_n,
+            "N",
+            BandSpec::AtMost(*x),
+        ),
+        Expectation::FinalGraspForce(s) => band(
+            format!("FinalGraspForce({} ± {} N)", s.target, s.tolerance),
+            m.final_grasp_force_n,
+            "N",
+            BandSpec::Between(s.target - s.tolerance, s.target + s.tolerance),
+        ),
+        Expectation::ObjectLiftedAbove(x) => band(
+            format!("ObjectLiftedAbove({x} m)"),
+            m.object_lift_m,
+            "m",
+            BandSpec::AtLeast(*x),
+        ),
+        Expectation::Metric(s) => band(
+            format!("{:?} in {}", s.metric, s.band),
+            metric(&s.metric, m),
+            "",
+            s.band,
+        ),
+    }
+}

@@ -1,0 +1,230 @@
+//! What a task or scenario file can name, with its documentation, for `deft list` and
+//! for tests that keep the lists complete.
+
+use crate::docs::{Documented, FieldDoc, ItemDoc};
+use crate::spec::*;
+
+const NO_FIELDS: &[FieldDoc] = &[];
+
+const fn positional(name: &'static str, syntax: &'static str, doc: &'static str) -> ItemDoc {
+    ItemDoc {
+        name,
+        doc,
+        syntax: Some(syntax),
+        fields: NO_FIELDS,
+    }
+}
+
+/// One section of `deft list`.
+pub struct Section {
+    /// Heading.
+    pub title: &'static str,
+    /// What the items are and where they are written.
+    pub intro: &'static str,
+    /// The items.
+    pub items: Vec<ItemDoc>,
+}
+
+/// Every node a task can name.
+pub fn nodes() -> Vec<ItemDoc> {
+    vec![
+        positional(
+            "Serial",
+            "Serial([node, ...])",
+            "Runs its children one after another, each until it is done (\"vision then touch\", §4.2.4). \
+             A child that is done hands over in the same tick; the last one keeps holding its goal.",
+        ),
+        positional(
+            "Prioritized",
+            "Prioritized([highest, ..., lowest])",
+            "Strict priority (eq 4.7): each child acts only in the null space of all children above it, \
+             with a damped pseudo-inverse near singularities. Done when all children are done.",
+        ),
+        positional(
+            "Orthogonal",
+            "Orthogonal([node, ...])",
+            "Children on disjoint axes, all active at once; overlapping axes are an error at load. \
+             Done when all children are done.",
+        ),
+        PhasesSpec::DOC,
+        MoveToSpec::DOC,
+        StayOnLineSpec::DOC,
+        TurnToSpec::DOC,
+        MakeContactSpec::DOC,
+        MakeTwoFingerContactSpec::DOC,
+        IncreaseGraspForceSpec::DOC,
+    ]
+}
+
+/// Every event a transition or guard can wait for.
+pub fn events() -> Vec<ItemDoc> {
+    vec![
+        positional("Done", "Done", "The phase's node reported done."),
+        positional("Failed", "Failed", "The phase's node reported failed."),
+        AfterSpec::DOC,
+        ForceAboveSpec::DOC,
+    ]
+}
+
+/// Where a transition can lead.
+pub fn targets() -> Vec<ItemDoc> {
+    vec![
+        positional(
+            "\"phase\"",
+            "\"name\"",
+            "Enter the phase of that name (in quotes).",
+        ),
+        positional(
+            "Succeed",
+            "Succeed",
+            "End the phase machine: the task succeeded.",
+        ),
+        positional("Fail", "Fail", "End the phase machine: the task failed."),
+    ]
+}
+
+/// Every plant and object a scenario can use.
+pub fn plants() -> Vec<ItemDoc> {
+    vec![IntegratorSpec::DOC, BoxSpec::DOC]
+}
+
+/// Every expectation a scenario can check.
+pub fn expectations() -> Vec<ItemDoc> {
+    vec![
+        positional("Succeeded", "Succeeded", "The task succeeded."),
+        positional("Failed", "Failed", "The task failed."),
+        positional(
+            "TimedOut",
+            "TimedOut",
+            "The task was still running when the duration ran out.",
+        ),
+        positional(
+            "PhaseReached",
+            "PhaseReached(\"name\")",
+            "The named phase was entered.",
+        ),
+        positional(
+            "FinishedWithin",
+            "FinishedWithin(seconds)",
+            "The run ended within this simulated time, s.",
+        ),
+        positional(
+            "PeakObjectForceBelow",
+            "PeakObjectForceBelow(newtons)",
+            "The net force the hand applied to the object stayed at or below this, N.",
+        ),
+        positional(
+            "PeakObjectTorqueBelow",
+            "PeakObjectTorqueBelow(newton_metres)",
+            "The net torque the hand applied to the object stayed at or below this, N·m.",
+        ),
+        positional(
+            "PeakGraspForceBelow",
+            "PeakGraspForceBelow(newtons)",
+            "The grasp force (mean of both fingers) stayed at or below this, N.",
+        ),
+        FinalGraspForceSpec::DOC,
+        positional(
+            "ObjectLiftedAbove",
+            "ObjectLiftedAbove(metres)",
+            "The object rose at least this far, m.",
+        ),
+        MetricBandSpec::DOC,
+    ]
+}
+
+/// Every metric, and every band a metric can be held to.
+pub fn metrics() -> Vec<ItemDoc> {
+    vec![
+        positional("EndTime", "EndTime", "Simulated time of the last tick, s."),
+        positional(
+            "PhaseEntered",
+            "PhaseEntered(\"name\")",
+            "When the named phase was first entered, s.",
+        ),
+        positional(
+            "PeakObjectForce",
+            "PeakObjectForce",
+            "Peak net force the hand applied to the object, N.",
+        ),
+        positional(
+            "PeakObjectTorque",
+            "PeakObjectTorque",
+            "Peak net torque the hand applied to the object, N·m.",
+        ),
+        positional(
+            "PeakGraspForce",
+            "PeakGraspForce",
+            "Peak grasp force (mean of both fingers), N.",
+        ),
+        positional(
+            "FinalGraspForce",
+            "FinalGraspForce",
+            "Grasp force at the last tick, N.",
+        ),
+        positional(
+            "ObjectLift",
+            "ObjectLift",
+            "Height the object rose over the run, m.",
+        ),
+        positional(
+            "FinalObjectYaw",
+            "FinalObjectYaw",
+            "Object yaw at the last tick, degrees.",
+        ),
+        positional("Between", "Between(min, max)", "Band: min ≤ value ≤ max."),
+        positional("AtMost", "AtMost(max)", "Band: value ≤ max."),
+        positional("AtLeast", "AtLeast(min)", "Band: value ≥ min."),
+    ]
+}
+
+/// The file formats themselves.
+pub fn files() -> Vec<ItemDoc> {
+    vec![
+        TaskSpec::DOC,
+        ScenarioSpec::DOC,
+        PhaseSpec::DOC,
+        ThesisRowSpec::DOC,
+    ]
+}
+
+/// Everything `deft list` prints, in order.
+pub fn sections() -> Vec<Section> {
+    vec![
+        Section {
+            title: "Files",
+            intro: "A task file holds one Task(...); a scenario file one Scenario(...).",
+            items: files(),
+        },
+        Section {
+            title: "Nodes",
+            intro: "What a task's `root`, a phase's `run`, and a combinator's children can be.",
+            items: nodes(),
+        },
+        Section {
+            title: "Events",
+            intro: "The first element of a transition `(event, target)` in `on:` and `guards:`.",
+            items: events(),
+        },
+        Section {
+            title: "Targets",
+            intro: "The second element of a transition.",
+            items: targets(),
+        },
+        Section {
+            title: "Plants",
+            intro: "A scenario's `plant:`, and the objects in its world.",
+            items: plants(),
+        },
+        Section {
+            title: "Expectations",
+            intro: "A scenario's `expect: [...]`, checked by `deft test`.",
+            items: expectations(),
+        },
+        Section {
+            title: "Metrics and bands",
+            intro: "Used by `Metric(...)` expectations and by `Thesis(...)` rows in `reproduces: [...]`.",
+            items: metrics(),
+        },
+    ]
+}

@@ -1,0 +1,91 @@
+//! Loading a scenario: its file, its task (a file beside it or inline), its plant, and
+//! the checks of the task against that plant.
+
+use std::path::{Path, PathBuf};
+
+use deft_framework::{Node, Plant};
+
+use crate::build::build_task;
+use crate::check::Checker;
+use crate::load::{Diagnostics, Parsed, load};
+use crate::plants::build_plant;
+use crate::spec::{ScenarioSpec, TaskSource, TaskSpec};
+
+/// A scenario ready to run.
+pub struct LoadedScenario {
+    /// The scenario file.
+    pub path: PathBuf,
+    /// What it says.
+    pub spec: ScenarioSpec,
+    /// Its plant, built.
+    pub plant: Box<dyn Plant>,
+    /// Its task's root node, built and checked against the plant.
+    pub root: Box<dyn Node>,
+}
+
+/// Loads a scenario file and everything it refers to.
+pub fn load_scenario(path: &Path) -> Result<LoadedScenario, Diagnostics> {
+    let parsed: Parsed<ScenarioSpec> = load(path)?;
+    let mut c = parsed.checker();
+    let plant = c.field("plant", |c| build_plant(&parsed.spec.plant, c));
+    let mut errors = std::mem::take(&mut c.errors);
+    let root = match (&parsed.spec.task, &plant) {
+        (_, None) => None,
+        (TaskSource::Inline(task), Some(plant)) => {
+            let root = c.field("task", |c| build_task(task, c, Some(plant.spec())));
+            errors.append(&mut c.errors);
+            root
+        }
+        (TaskSource::File(file), Some(plant)) => {
+            let task_path = path.parent().unwrap_or(Path::new(".")).join(file);
+            if !task_path.is_file() {
+                c.field("task", |c| {
+                    c.error(
+                        format!(
+                            "task file `{file}` not found (looked for {})",
+                            task_path.display()
+                        ),
+                        Some("the path is relative to the scenario file".into()),
+                    )
+                });
+                errors.append(&mut c.errors);
+                return Err(Diagnostics(errors));
+            }
+            match load::<TaskSpec>(&task_path) {
+                Ok(task) => {
+                    let mut tc = task.checker();
+                    let root = build_task(&task.spec, &mut tc, Some(plant.spec()));
+                    errors.append(&mut tc.errors);
+                    root
+                }
+                Err(mut d) => {
+                    errors.append(&mut d.0);
+                    None
+                }
+            }
+        }
+    };
+    drop(c);
+    match (plant, root) {
+        (Some(plant), Some(root)) if errors.is_empty() => Ok(LoadedScenario {
+            path: path.to_owned(),
+            spec: parsed.spec,
+            plant,
+            root,
+        }),
+        _ => Err(Diagnostics(errors)),
+    }
+}
+
+/// Loads a task file and checks it (against a plant when given).
+pub fn check_task(path: &Path, plant: Option<&dyn Plant>) -> Result<Parsed<TaskSpec>, Diagnostics> {
+    let task: Parsed<TaskSpec> = load(path)?;
+    let mut c: Checker = task.checker();
+    build_task(&task.spec, &mut c, plant.map(|p| p.spec()));
+    let errors = c.errors;
+    if errors.is_empty() {
+        Ok(task)
+    } else {
+        Err(Diagnostics(errors))
+    }
+}

@@ -1,0 +1,28 @@
+//! The RON formats: [`TaskSpec`] (what to do, plant-agnostic) and [`ScenarioSpec`] (a
+//! task bound to a plant, a world, a seed and expectations). Every type here only
+//! describes; `crate::build` turns specs into framework nodes and plants.
+
+mod event;
+mod expect;
+mod node;
+mod phases;
+mod plant;
+mod primitives;
+mod scenario;
+mod task;
+
+pub use event::{
+    AfterSpec, EventSpec, ForceAboveSpec, ForceSourceSpec, TargetSpec, TransitionSpec,
+};
+pub use expect::{
+    BandSpec, Expectation, FinalGraspForceSpec, MetricBandSpec, MetricSpec, ThesisRowSpec,
+};
+pub use node::NodeSpec;
+pub use phases::{PhaseSpec, PhasesSpec};
+pub use plant::{BoxSpec, IntegratorSpec, ObjectSpec, PlantChoice};
+pub use primitives::{
+    IncreaseGraspForceSpec, MakeContactSpec, MakeTwoFingerContactSpec, MoveToSpec, StayOnLineSpec,
+    TurnToSpec,
+};
+pub use scenario::{ScenarioSpec, TaskSource};
+pub use task::TaskSpec;

@@ -1,0 +1,75 @@
+//! The scenario file format.
+
+use serde::Deserialize;
+
+use super::expect::{Expectation, ThesisRowSpec};
+use super::plant::PlantChoice;
+use super::task::TaskSpec;
+use crate::check::{Check, Checker, non_empty, positive};
+use crate::ron_struct;
+
+ron_struct! {
+    /// A scenario: a task bound to a plant and its world, a seed, a duration, and what
+    /// the run must show.
+    ScenarioSpec as "Scenario" {
+        /// The scenario's name.
+        #[check(non_empty)]
+        name: String,
+        /// The plant and its world.
+        plant: PlantChoice,
+        /// The task: a task file's path in quotes (relative to this file), or an inline
+        /// `Task(...)`.
+        task: TaskSource,
+        /// Seed of every noise source; one seed gives a bit-identical run.
+        seed: u64 = 1,
+        /// Simulated time after which the run stops as timed out, s.
+        #[check(positive)]
+        duration: f64,
+        /// What the run must show, checked by `deft test`.
+        expect: Vec<Expectation> = Vec::new(),
+        /// Thesis results this run reproduces, reported by `deft reproduce`.
+        reproduces: Vec<ThesisRowSpec> = Vec::new(),
+    }
+}
+
+/// Where a scenario's task comes from.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TaskSource {
+    /// A task file, relative to the scenario file.
+    File(String),
+    /// A task written in the scenario.
+    Inline(Box<TaskSpec>),
+}
+
+impl<'de> Deserialize<'de> for TaskSource {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = TaskSource;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a task file's path in quotes, or Task(...)")
+            }
+            fn visit_str<E: serde::de::Error>(self, s: &str) -> Result<TaskSource, E> {
+                Ok(TaskSource::File(s.to_owned()))
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                map: A,
+            ) -> Result<TaskSource, A::Error> {
+                let task =
+                    TaskSpec::deserialize(serde::de::value::MapAccessDeserializer::new(map))?;
+                Ok(TaskSource::Inline(Box::new(task)))
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+impl Check for TaskSource {
+    fn check(&self, c: &mut Checker) {
+        match self {
+            TaskSource::File(path) => non_empty(path, c),
+            TaskSource::Inline(task) => task.check(c),
+        }
+    }
+}

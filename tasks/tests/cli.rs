@@ -1,0 +1,501 @@
+//! The `deft` program end to end: exit codes and the error messages bad input gets.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const EXAMPLE_TASK: &str = include_str!("../library/reach_and_grasp.task.ron");
+const EXAMPLE_SCENARIO: &str = include_str!("../library/reach_and_grasp.scenario.ron");
+
+struct Output {
+    code: i32,
+    stdout: String,
+    stderr: String,
+}
+
+fn deft(args: &[&str]) -> Output {
+    let out = Command::new(env!("CARGO_BIN_EXE_deft"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .env("RUST_BACKTRACE", "1")
+        .output()
+        .expect("deft runs");
+    Output {
+        code: out
+            .status
+            .code()
+            .expect("deft exits normally, not by a signal"),
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+    }
+}
+
+/// A fresh folder for one test's files.
+fn scratch(test: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("deft-cli-{}-{test}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// The example task with one edit, written to `dir/name`.
+fn edited_task(dir: &Path, name: &str, from: &str, to: &str) -> (PathBuf, String) {
+    assert!(
+        EXAMPLE_TASK.contains(from),
+        "the example task contains {from:?}"
+    );
+    let text = EXAMPLE_TASK.replacen(from, to, 1);
+    let path = dir.join(name);
+    std::fs::write(&path, &text).unwrap();
+    (path, text)
+}
+
+/// `path:line:col` of the first occurrence of `needle` in `text` (1-based, chars).
+fn location_of(path: &Path, text: &str, needle: &str) -> String {
+    location_at(path, text, text.find(needle).expect("needle in text"))
+}
+
+/// `path:line:col` of the byte `offset` of `text`.
+fn location_at(path: &Path, text: &str, offset: usize) -> String {
+    let before = &text[..offset];
+    let line = before.matches('\n').count() + 1;
+    let col = before.rsplit('\n').next().unwrap().chars().count() + 1;
+    format!("{}:{line}:{col}", path.display())
+}
+
+/// Bad input: exit 2, the message, the exact location, the offending line shown, a
+/// suggestion, and never a panic.
+fn assert_bad_input(out: &Output, message: &str, location: &str, help: &str) {
+    assert_eq!(
+        out.code, 2,
+        "exit code 2 for bad input; stderr:\n{}",
+        out.stderr
+    );
+    assert!(
+        out.stderr.contains(message),
+        "message {message:?} in:\n{}",
+        out.stderr
+    );
+    assert!(
+        out.stderr.contains(&format!("--> {location}\n")),
+        "location {location} in:\n{}",
+        out.stderr
+    );
+    assert!(
+        out.stderr.contains('^'),
+        "a caret under the offending line in:\n{}",
+        out.stderr
+    );
+    assert!(
+        out.stderr.contains(&format!("= help: {help}")),
+        "help {help:?} in:\n{}",
+        out.stderr
+    );
+    assert!(
+        !out.stderr.contains("panicked") && !out.stderr.contains("backtrace"),
+        "{}",
+        out.stderr
+    );
+}
+
+fn check(path: &Path) -> Output {
+    deft(&["check", path.to_str().unwrap(), "--plant", "Integrator"])
+}
+
+#[test]
+fn syntax_error() {
+    let dir = scratch("syntax");
+    let (path, text) = edited_task(
+        &dir,
+        "t.task.ron",
+        "name: \"approach\",",
+        "name: \"approach\"",
+    );
+    let out = check(&path);
+    // ron points just after the token the comma should follow.
+    let after = text.find("name: \"approach\"").unwrap() + "name: \"approach\"".len();
+    let location = location_at(&path, &text, after);
+    assert_bad_input(
+        &out,
+        "error: expected comma",
+        &location,
+        "separate fields and items with `,`",
+    );
+}
+
+#[test]
+fn unknown_node() {
+    let dir = scratch("node");
+    let (path, text) = edited_task(&dir, "t.task.ron", "MakeContact(", "MakeContcat(");
+    let out = check(&path);
+    assert_bad_input(
+        &out,
+        "error: unknown node `MakeContcat`",
+        &location_of(&path, &text, "MakeContcat"),
+        "did you mean `MakeContact`?",
+    );
+}
+
+#[test]
+fn unknown_field() {
+    let dir = scratch("field");
+    let (path, text) = edited_task(&dir, "t.task.ron", "threshold: 0.05", "threshlod: 0.05");
+    let out = check(&path);
+    assert_bad_input(
+        &out,
+        "error: unknown field `threshlod` in `MakeContact`",
+        &location_of(&path, &text, "threshlod"),
+        "did you mean `threshold`?",
+    );
+}
+
+#[test]
+fn orthogonal_overlap() {
+    let dir = scratch("overlap");
+    let turn = "TurnTo(yaw_deg: 0.0, gain: 2.0, tolerance_deg: 0.2)";
+    let (path, text) = edited_task(&dir, "t.task.ron", turn, "MoveTo(target: (0.0, 0.0, 0.1))");
+    let out = check(&path);
+    assert_bad_input(
+        &out,
+        "error: orthogonal overlap: children 0 and 1 of Orthogonal both command vx vy vz",
+        &location_of(&path, &text, "MoveTo(target: (0.0, 0.0, 0.1))"),
+        "Orthogonal children must own disjoint axes; to let one act only where the other does not, use Prioritized",
+    );
+}
+
+#[test]
+fn phase_target_that_does_not_exist() {
+    let dir = scratch("target");
+    let (path, text) = edited_task(&dir, "t.task.ron", "(Done, \"lift\")", "(Done, \"lfit\")");
+    let out = check(&path);
+    assert_bad_input(
+        &out,
+        "error: there is no phase `lfit` to go to",
+        &location_of(&path, &text, "\"lfit\""),
+        "did you mean `lift`?",
+    );
+    // The typo is the one error: no cascade of "unreachable" for the phase it missed.
+    assert!(!out.stderr.contains("unreachable"), "{}", out.stderr);
+}
+
+#[test]
+fn misspelt_end_target() {
+    let dir = scratch("succed");
+    let (path, text) = edited_task(&dir, "t.task.ron", "(Done, Succeed)", "(Done, Succed)");
+    let out = check(&path);
+    assert_bad_input(
+        &out,
+        "error: unknown target `Succed`",
+        &location_of(&path, &text, "Succed"),
+        "did you mean `Succeed`?",
+    );
+}
+
+#[test]
+fn negative_gain() {
+    let dir = scratch("negative");
+    let (path, text) = edited_task(&dir, "t.task.ron", "gain: 4.0", "gain: -4.0");
+    let out = check(&path);
+    assert_bad_input(
+        &out,
+        "error: `gain` must not be negative, got -4",
+        &location_of(&path, &text, "-4.0"),
+        "a negative gain drives away from the goal",
+    );
+}
+
+#[test]
+fn nan() {
+    let dir = scratch("nan");
+    let (path, text) = edited_task(
+        &dir,
+        "t.task.ron",
+        "tolerance_deg: 0.2",
+        "tolerance_deg: NaN",
+    );
+    let out = check(&path);
+    assert_bad_input(
+        &out,
+        "error: `tolerance_deg` is NaN: every number must be finite",
+        &location_of(&path, &text, "NaN"),
+        "write a finite number in SI units",
+    );
+}
+
+#[test]
+fn unreachable_phase() {
+    let dir = scratch("unreachable");
+    let (path, text) = edited_task(&dir, "t.task.ron", "(Done, \"lift\")", "(Done, Succeed)");
+    let out = check(&path);
+    assert_bad_input(
+        &out,
+        "error: phase `lift` is unreachable: no transition from `approach` leads to it",
+        &location_of(&path, &text, "\"lift\""),
+        "add a transition to it, or remove it",
+    );
+}
+
+#[test]
+fn a_sensor_the_plant_lacks() {
+    let dir = scratch("sensor");
+    let (path, text) = edited_task(
+        &dir,
+        "t.task.ron",
+        "ForceAbove(limit: 8.0)",
+        "ForceAbove(limit: 8.0, source: Wrist)",
+    );
+    let out = check(&path);
+    assert_eq!(out.code, 2, "{}", out.stderr);
+    assert!(
+        out.stderr.contains(
+            "`ForceAbove` needs a WristForce sensor, which plant `Integrator` does not have"
+        ),
+        "{}",
+        out.stderr
+    );
+    assert!(
+        out.stderr
+            .contains(&location_of(&path, &text, "ForceAbove")),
+        "{}",
+        out.stderr
+    );
+}
+
+#[test]
+fn scenario_errors_name_the_scenario_file() {
+    let dir = scratch("scenario");
+    std::fs::write(dir.join("reach_and_grasp.task.ron"), EXAMPLE_TASK).unwrap();
+    // (edit from, edit to, the part of `to` the error points at, message, help)
+    let bad = [
+        (
+            "plant: Integrator(",
+            "plant: Integrater(",
+            "Integrater",
+            "unknown plant `Integrater`",
+            "did you mean `Integrator`?",
+        ),
+        (
+            "duration: 12.0",
+            "duration: 0.0",
+            "0.0",
+            "`duration` must be greater than 0, got 0",
+            "",
+        ),
+        (
+            "mass: 0.1",
+            "mass: -0.1",
+            "-0.1",
+            "`mass` must be greater than 0, got -0.1",
+            "",
+        ),
+        (
+            "\"reach_and_grasp.task.ron\"",
+            "\"nope.task.ron\"",
+            "\"nope",
+            "task file `nope.task.ron` not found",
+            "",
+        ),
+        (
+            "FinishedWithin(8.0)",
+            "FinishedWithin(inf)",
+            "inf",
+            "is inf: every number must be finite",
+            "",
+        ),
+    ];
+    for (from, to, value, message, help) in bad {
+        let text = EXAMPLE_SCENARIO.replacen(from, to, 1);
+        let path = dir.join("s.scenario.ron");
+        std::fs::write(&path, &text).unwrap();
+        let offset = text.find(to).unwrap() + to.find(value).unwrap();
+        for cmd in ["check", "run"] {
+            let out = deft(&[cmd, path.to_str().unwrap()]);
+            assert_eq!(out.code, 2, "{cmd} {to}: {}", out.stderr);
+            assert!(out.stderr.contains(message), "{cmd} {to}: {}", out.stderr);
+            let location = location_at(&path, &text, offset);
+            assert!(
+                out.stderr.contains(&location),
+                "{cmd} {to} at {location}: {}",
+                out.stderr
+            );
+            if !help.is_empty() {
+                assert!(out.stderr.contains(help), "{}", out.stderr);
+            }
+            assert!(!out.stderr.contains("panicked"), "{}", out.stderr);
+        }
+    }
+}
+
+#[test]
+fn files_that_are_not_deft_files() {
+    let dir = scratch("notdeft");
+    let huge = dir.join("huge.task.ron");
+    std::fs::write(&huge, "Task(".to_owned() + &" ".repeat(2 << 20) + ")").unwrap();
+    let out = deft(&["check", huge.to_str().unwrap()]);
+    assert_eq!(out.code, 2);
+    assert!(
+        out.stderr.contains(huge.to_str().unwrap()),
+        "{}",
+        out.stderr
+    );
+    let other = dir.join("other.ron");
+    std::fs::write(&other, "Tsak(name: \"x\")").unwrap();
+    let out = deft(&["check", other.to_str().unwrap()]);
+    assert_eq!(out.code, 2);
+    assert!(
+        out.stderr
+            .contains("expected `Task(...)` or `Scenario(...)`, found `Tsak`"),
+        "{}",
+        out.stderr
+    );
+    assert!(
+        out.stderr.contains("did you mean `Task`?"),
+        "{}",
+        out.stderr
+    );
+    let out = deft(&["check", dir.join("missing.task.ron").to_str().unwrap()]);
+    assert_eq!(out.code, 2, "{}", out.stderr);
+    let out = deft(&[
+        "run",
+        "tasks/library/reach_and_grasp.scenario.ron",
+        "--trace",
+        "t.txt",
+    ]);
+    assert_eq!(out.code, 2);
+    assert!(out.stderr.contains("*.csv or *.jsonl"), "{}", out.stderr);
+    let out = deft(&["frobnicate"]);
+    assert_eq!(out.code, 2);
+}
+
+#[test]
+fn run_prints_a_summary_and_writes_traces() {
+    let dir = scratch("run");
+    let csv = dir.join("t.csv");
+    let out = deft(&[
+        "run",
+        "library/reach_and_grasp.scenario.ron",
+        "--trace",
+        csv.to_str().unwrap(),
+    ]);
+    assert_eq!(out.code, 0, "{}{}", out.stdout, out.stderr);
+    for part in [
+        "outcome    succeeded",
+        "phases     approach 0.000 s → grasp",
+        "→ lift",
+        "ok   Succeeded",
+        "Fig 4.7",
+    ] {
+        assert!(out.stdout.contains(part), "{part:?} in:\n{}", out.stdout);
+    }
+    let ticks = std::fs::read_to_string(&csv).unwrap().lines().count() - 1;
+    assert!(
+        out.stdout.contains(&format!("({ticks} rows)")),
+        "{}",
+        out.stdout
+    );
+
+    let jsonl = dir.join("t.jsonl");
+    let out = deft(&[
+        "run",
+        "library/reach_and_grasp.scenario.ron",
+        "--json",
+        "--seed",
+        "7",
+        "--trace",
+        jsonl.to_str().unwrap(),
+    ]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let summary: serde_json::Value = serde_json::from_str(&out.stdout).expect("--json prints JSON");
+    assert_eq!(summary["seed"], 7);
+    assert_eq!(summary["succeeded"], true);
+    assert_eq!(summary["passed"], true);
+    let phases: Vec<&str> = summary["metrics"]["phases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["phase"].as_str().unwrap())
+        .collect();
+    assert_eq!(phases, ["approach", "grasp", "lift"]);
+    let lines = std::fs::read_to_string(&jsonl).unwrap();
+    for line in lines.lines() {
+        let row: serde_json::Value = serde_json::from_str(line).unwrap();
+        assert!(row["t_s"].is_number());
+    }
+    assert_eq!(
+        lines.lines().count() as u64,
+        summary["ticks"].as_u64().unwrap()
+    );
+}
+
+#[test]
+fn test_runs_the_library_and_ends_with_the_count() {
+    let out = deft(&["test", "library"]);
+    assert_eq!(out.code, 0, "{}{}", out.stdout, out.stderr);
+    let last = out.stdout.lines().last().unwrap();
+    let passed: usize = last
+        .strip_suffix(" passed, 0 failed")
+        .expect(last)
+        .parse()
+        .unwrap();
+    assert!(passed >= 1);
+}
+
+#[test]
+fn test_fails_with_exit_1_when_an_expectation_is_unmet() {
+    let dir = scratch("unmet");
+    std::fs::write(dir.join("reach_and_grasp.task.ron"), EXAMPLE_TASK).unwrap();
+    let text = EXAMPLE_SCENARIO.replacen("FinishedWithin(8.0)", "FinishedWithin(1.0)", 1);
+    std::fs::write(dir.join("s.scenario.ron"), text).unwrap();
+    let out = deft(&["test", dir.to_str().unwrap()]);
+    assert_eq!(out.code, 1, "{}", out.stdout);
+    assert!(
+        out.stdout
+            .contains("expected FinishedWithin(1 s), measured"),
+        "{}",
+        out.stdout
+    );
+    assert_eq!(out.stdout.lines().last(), Some("0 passed, 1 failed"));
+}
+
+#[test]
+fn list_shows_every_node_and_field() {
+    let out = deft(&["list"]);
+    assert_eq!(out.code, 0);
+    for node in deft_tasks::registry::nodes() {
+        assert!(out.stdout.contains(node.name), "{} listed", node.name);
+        for f in node.fields {
+            assert!(
+                out.stdout.contains(&format!("      {}: {}", f.name, f.ty)),
+                "{}.{} listed",
+                node.name,
+                f.name
+            );
+        }
+    }
+    assert!(out.stdout.contains("gain: f64  [default 1.0]"));
+    assert!(out.stdout.contains("ForceAbove(...)") && out.stdout.contains("Integrator(...)"));
+}
+
+#[test]
+fn reproduce_json_has_exactly_the_documented_keys() {
+    let out = deft(&["reproduce", "--json"]);
+    assert_eq!(out.code, 0, "{}{}", out.stdout, out.stderr);
+    let rows: Vec<serde_json::Map<String, serde_json::Value>> =
+        serde_json::from_str(&out.stdout).unwrap();
+    assert!(!rows.is_empty());
+    for row in &rows {
+        let mut keys: Vec<&str> = row.keys().map(String::as_str).collect();
+        keys.sort();
+        assert_eq!(
+            keys,
+            [
+                "band", "figure", "measured", "pass", "quantity", "scenario", "thesis"
+            ]
+        );
+        assert_eq!(row["pass"], true, "{row:?}");
+    }
+    let filtered = deft(&["reproduce", "Fig 4.7"]);
+    assert_eq!(filtered.code, 0);
+    assert!(filtered.stdout.contains("Fig 4.7"));
+    let none = deft(&["reproduce", "Fig 99"]);
+    assert_eq!(none.code, 2);
+}
