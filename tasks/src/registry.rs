@@ -228,3 +228,39 @@ pub fn sections() -> Vec<Section> {
         },
     ]
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde::de::DeserializeOwned;
+
+    /// The variant names serde knows for an enum, from the error for an unknown one.
+    fn variants<T: DeserializeOwned + std::fmt::Debug>() -> Vec<String> {
+        let err = crate::load::ron_options().from_str::<T>("Zzz").unwrap_err();
+        match err.code {
+            ron::Error::NoSuchEnumVariant { expected, .. } => {
+                expected.iter().map(|s| s.to_string()).collect()
+            }
+            other => panic!("expected an unknown-variant error, got {other:?}"),
+        }
+    }
+
+    fn names(items: &[ItemDoc]) -> Vec<String> {
+        items.iter().map(|i| i.name.to_owned()).collect()
+    }
+
+    #[test]
+    fn every_variant_of_every_format_enum_is_documented() {
+        assert_eq!(variants::<NodeSpec>(), names(&nodes()));
+        assert_eq!(variants::<EventSpec>(), names(&events()));
+        assert_eq!(variants::<Expectation>(), names(&expectations()));
+        let metrics = names(&metrics());
+        let (metric_names, band_names) = metrics.split_at(metrics.len() - 3);
+        assert_eq!(variants::<MetricSpec>(), metric_names);
+        assert_eq!(variants::<BandSpec>(), band_names);
+        let plants = names(&plants());
+        assert_eq!(variants::<PlantChoice>(), plants[..1]);
+        assert_eq!(variants::<ObjectSpec>(), plants[1..]);
+        assert_eq!(crate::plants::PLANT_NAMES, &plants[..1]);
+    }
+}

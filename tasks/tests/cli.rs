@@ -151,7 +151,7 @@ fn unknown_field() {
 #[test]
 fn orthogonal_overlap() {
     let dir = scratch("overlap");
-    let turn = "TurnTo(yaw_deg: 0.0, gain: 2.0, tolerance_deg: 0.2)";
+    let turn = "TurnTo(yaw_deg: 0.0, gain: 4.0, tolerance_deg: 0.2)";
     let (path, text) = edited_task(&dir, "t.task.ron", turn, "MoveTo(target: (0.0, 0.0, 0.1))");
     let out = check(&path);
     assert_bad_input(
@@ -193,12 +193,12 @@ fn misspelt_end_target() {
 #[test]
 fn negative_gain() {
     let dir = scratch("negative");
-    let (path, text) = edited_task(&dir, "t.task.ron", "gain: 4.0", "gain: -4.0");
+    let (path, text) = edited_task(&dir, "t.task.ron", "gain: 8.0", "gain: -8.0");
     let out = check(&path);
     assert_bad_input(
         &out,
-        "error: `gain` must not be negative, got -4",
-        &location_of(&path, &text, "-4.0"),
+        "error: `gain` must not be negative, got -8",
+        &location_of(&path, &text, "-8.0"),
         "a negative gain drives away from the goal",
     );
 }
@@ -456,6 +456,11 @@ fn test_fails_with_exit_1_when_an_expectation_is_unmet() {
     assert_eq!(out.stdout.lines().last(), Some("0 passed, 1 failed"));
 }
 
+/// Text with its white space folded, to compare across line wrapping.
+fn words(text: &str) -> String {
+    text.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
 #[test]
 fn list_shows_every_node_and_field() {
     let out = deft(&["list"]);
@@ -464,14 +469,24 @@ fn list_shows_every_node_and_field() {
         assert!(out.stdout.contains(node.name), "{} listed", node.name);
         for f in node.fields {
             assert!(
-                out.stdout.contains(&format!("      {}: {}", f.name, f.ty)),
+                out.stdout.contains(&format!("      {}: ", f.name)),
                 "{}.{} listed",
+                node.name,
+                f.name
+            );
+            assert!(
+                words(&out.stdout).contains(&words(f.doc)),
+                "{}.{} doc shown",
                 node.name,
                 f.name
             );
         }
     }
-    assert!(out.stdout.contains("gain: f64  [default 1.0]"));
+    assert!(
+        out.stdout.contains("gain: number  [default 1.0]"),
+        "{}",
+        out.stdout
+    );
     assert!(out.stdout.contains("ForceAbove(...)") && out.stdout.contains("Integrator(...)"));
 }
 

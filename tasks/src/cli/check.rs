@@ -38,7 +38,7 @@ pub fn check(path: &Path, plant_name: Option<&str>) -> Exit {
     let kind = match SourceFile::load(path, MAX_SOURCE_BYTES).and_then(|f| sniff(&f)) {
         Ok(kind) => kind,
         Err(d) => {
-            eprintln!("{d}");
+            errln!("{d}");
             return Exit::BadInput;
         }
     };
@@ -49,7 +49,7 @@ pub fn check(path: &Path, plant_name: Option<&str>) -> Exit {
             None => {
                 let help = did_you_mean(name, PLANT_NAMES)
                     .map_or(String::new(), |h| format!("\n  = help: {h}"));
-                eprintln!("error: unknown plant `{name}`{help}");
+                errln!("error: unknown plant `{name}`{help}");
                 return Exit::BadInput;
             }
         },
@@ -61,7 +61,7 @@ pub fn check(path: &Path, plant_name: Option<&str>) -> Exit {
                     " (not checked against a plant: use --plant NAME)".to_owned(),
                     |p| format!(", checked against plant {}", p.spec().name),
                 );
-                println!(
+                outln!(
                     "ok: task `{}` in {}: {}{against}",
                     task.spec.name,
                     path.display(),
@@ -70,17 +70,17 @@ pub fn check(path: &Path, plant_name: Option<&str>) -> Exit {
                 Exit::Ok
             }
             Err(d) => {
-                eprintln!("{d}");
+                errln!("{d}");
                 Exit::BadInput
             }
         },
         FileKind::Scenario => {
             if plant_name.is_some() {
-                eprintln!("note: --plant is for task files; a scenario names its own plant");
+                errln!("note: --plant is for task files; a scenario names its own plant");
             }
             match load_scenario(path) {
                 Ok(s) => {
-                    println!(
+                    outln!(
                         "ok: scenario `{}` in {}: plant {}, seed {}, duration {} s, {} expectations, {} thesis rows",
                         s.spec.name,
                         path.display(),
@@ -93,7 +93,7 @@ pub fn check(path: &Path, plant_name: Option<&str>) -> Exit {
                     Exit::Ok
                 }
                 Err(d) => {
-                    eprintln!("{d}");
+                    errln!("{d}");
                     Exit::BadInput
                 }
             }

@@ -1,6 +1,8 @@
 //! The `deft` command-line program.
 
 mod batch;
+#[macro_use]
+mod output;
 mod check;
 mod list;
 mod reproduce;
@@ -86,7 +88,7 @@ pub fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
-            let _ = e.print();
+            let _ = e.print(); // clap writes its own message and help
             return if e.use_stderr() {
                 Exit::BadInput
             } else {

@@ -30,7 +30,7 @@ pub fn reproduce(filter: Option<&str>, json: bool) -> Exit {
     let scenarios = match collect_scenarios(std::slice::from_ref(&library)) {
         Ok(s) => s,
         Err(_) => {
-            eprintln!(
+            errln!(
                 "error: the scenario library {} is missing",
                 library.display()
             );
@@ -49,29 +49,34 @@ pub fn reproduce(filter: Option<&str>, json: bool) -> Exit {
             ),
             Err(d) => {
                 bad_input = true;
-                eprintln!("error in {}:\n{d}", path.display());
+                errln!("error in {}:\n{d}", path.display());
             }
         }
     }
     if rows.is_empty() && !bad_input {
-        eprintln!("error: no thesis rows match `{}`", filter.unwrap_or(""));
+        errln!("error: no thesis rows match `{}`", filter.unwrap_or(""));
         return Exit::BadInput;
     }
     if json {
         match serde_json::to_string_pretty(&rows) {
-            Ok(text) => println!("{text}"),
+            Ok(text) => outln!("{text}"),
             Err(e) => {
-                eprintln!("error: {e}");
+                errln!("error: {e}");
                 return Exit::Failed;
             }
         }
     } else {
-        println!(
+        outln!(
             "{:<10} {:<22} {:<40} {:>12} {:>12} {:>16}  result",
-            "figure", "scenario", "quantity", "thesis", "deft", "band"
+            "figure",
+            "scenario",
+            "quantity",
+            "thesis",
+            "deft",
+            "band"
         );
         for r in &rows {
-            println!(
+            outln!(
                 "{:<10} {:<22} {:<40} {:>12} {:>12.4} {:>16}  {}",
                 r.figure,
                 r.scenario,

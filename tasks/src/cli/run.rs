@@ -27,7 +27,7 @@ fn trace_format(path: &Path) -> Option<TraceFormat> {
 pub fn run(path: &Path, trace: Option<&Path>, json: bool, seed: Option<u64>) -> Exit {
     let format = match trace.map(|t| (t, trace_format(t))) {
         Some((t, None)) => {
-            eprintln!(
+            errln!(
                 "error: cannot tell the trace format of `{}`: name it *.csv or *.jsonl",
                 t.display()
             );
@@ -39,7 +39,7 @@ pub fn run(path: &Path, trace: Option<&Path>, json: bool, seed: Option<u64>) -> 
     let mut scenario = match load_scenario(path) {
         Ok(s) => s,
         Err(d) => {
-            eprintln!("{d}");
+            errln!("{d}");
             return Exit::BadInput;
         }
     };
@@ -53,16 +53,16 @@ pub fn run(path: &Path, trace: Option<&Path>, json: bool, seed: Option<u64>) -> 
             }
         });
         if let Err(e) = written {
-            eprintln!("error: cannot write the trace to `{}`: {e}", t.display());
+            errln!("error: cannot write the trace to `{}`: {e}", t.display());
             return Exit::BadInput;
         }
     }
     if json {
-        println!("{:#}", summary::json(path, &report));
+        outln!("{:#}", summary::json(path, &report));
     } else {
-        print!("{}", summary::text(path, &report));
+        super::output::out(&summary::text(path, &report));
         if let Some(t) = trace {
-            println!(
+            outln!(
                 "trace      {} ({} rows)",
                 t.display(),
                 report.trace.rows().len()

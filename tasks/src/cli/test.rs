@@ -11,7 +11,7 @@ pub fn test(paths: &[PathBuf]) -> Exit {
         Ok(s) => s,
         Err(missing) => {
             for m in missing {
-                eprintln!("error: no such file or folder: {}", m.display());
+                errln!("error: no such file or folder: {}", m.display());
             }
             return Exit::BadInput;
         }
@@ -22,8 +22,8 @@ pub fn test(paths: &[PathBuf]) -> Exit {
             Err(d) => {
                 failed += 1;
                 bad_input = true;
-                println!("ERROR {}", path.display());
-                eprintln!("{d}");
+                outln!("ERROR {}", path.display());
+                errln!("{d}");
             }
             Ok(report) => {
                 let ok = report.passed();
@@ -32,7 +32,7 @@ pub fn test(paths: &[PathBuf]) -> Exit {
                 } else {
                     failed += 1;
                 }
-                println!(
+                outln!(
                     "{} {} ({}): {} at {:.3} s",
                     if ok { "PASS " } else { "FAIL " },
                     report.scenario,
@@ -41,15 +41,16 @@ pub fn test(paths: &[PathBuf]) -> Exit {
                     report.metrics.end_time_s
                 );
                 for e in report.expectations.iter().filter(|e| !e.pass) {
-                    println!(
+                    outln!(
                         "        expected {}, measured {}",
-                        e.expectation, e.measured
+                        e.expectation,
+                        e.measured
                     );
                 }
             }
         }
     }
-    println!("{passed} passed, {failed} failed");
+    outln!("{passed} passed, {failed} failed");
     if bad_input {
         Exit::BadInput
     } else if failed > 0 {
