@@ -39,9 +39,12 @@ pub use harness::{Harness, Step, run_detector};
 pub use metrics::{Metrics, PhaseEntry};
 pub use needs::{Needs, SensorKind, SensorSet};
 pub use node::{Node, Status, TickContext, TickLog};
-pub use percepts::{FingerPercepts, N_FINGERS, Percepts, ToolState, Wrench};
+pub use percepts::{
+    FingerPercepts, N_FINGERS, N_STRESS_STRIPS, Percepts, PlanarWrench, TACTILE_COLS, TACTILE_ROWS,
+    TactileFrame, ToolState, Wrench,
+};
 pub use phases::{Phase, Phases, PhasesError, Target, Transition};
-pub use plant::{GroundTruth, Plant, PlantSpec, SensorSpec};
+pub use plant::{ContactPoint, GroundTruth, Plant, PlantSpec, SensorSpec};
 pub use runner::{FailReason, Outcome, RunConfig, Runner};
 pub use sample::{SampleRate, SampledChannel, Stamped};
 pub use time::{Nanos, hertz_to_period, nanos_to_seconds, seconds_to_nanos};

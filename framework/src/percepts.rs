@@ -38,12 +38,84 @@ pub struct Wrench {
     pub torque_nm: Vector3<f64>,
 }
 
-/// What one finger senses.
+/// Taxel rows of a tactile array: around the fingertip's circumference.
+pub const TACTILE_ROWS: usize = 8;
+/// Taxel columns of a tactile array: along the fingertip's cylinder axis.
+pub const TACTILE_COLS: usize = 8;
+/// PVDF strips of a stress-rate sensor (§2.2.3).
+pub const N_STRESS_STRIPS: usize = 4;
+
+/// One calibrated frame of a tactile array on a cylindrical fingertip (§3.2).
+///
+/// Row `i` runs around the circumference, column `j` along the cylinder axis. Taxel
+/// `(i, j)` is centred at arc length `(i − 3.5)·pitch` from the fingertip's θ = 0 line
+/// (positive towards +θ) and at `(j − 3.5)·pitch` along the axis, so the array is
+/// centred on the contact surface.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TactileFrame {
+    /// Calibrated pressure at each taxel, Pa (gain matrix of eq 3.1 applied).
+    pub pressure_pa: [[f64; TACTILE_COLS]; TACTILE_ROWS],
+    /// Centre-to-centre taxel spacing along the surface, m.
+    pub pitch_m: f64,
+    /// Radius of the surface the taxels lie on, m (arc length = radius · angle).
+    pub radius_m: f64,
+    /// Sensing area of one taxel, m² (pressure × area = force).
+    pub taxel_area_m2: f64,
+}
+
+impl Default for TactileFrame {
+    fn default() -> Self {
+        TactileFrame {
+            pressure_pa: [[0.0; TACTILE_COLS]; TACTILE_ROWS],
+            pitch_m: 0.002,
+            radius_m: 0.0127,
+            taxel_area_m2: 0.002 * 0.002,
+        }
+    }
+}
+
+impl TactileFrame {
+    /// Where taxel `(row, col)` is centred: (arc length from θ = 0, position along the
+    /// axis), m.
+    pub fn taxel_position_m(&self, row: usize, col: usize) -> (f64, f64) {
+        let offset = |k: usize, n: usize| (k as f64 - (n as f64 - 1.0) / 2.0) * self.pitch_m;
+        (offset(row, TACTILE_ROWS), offset(col, TACTILE_COLS))
+    }
+
+    /// Sum of every taxel's force, N.
+    pub fn total_force_n(&self) -> f64 {
+        self.pressure_pa.iter().flatten().sum::<f64>() * self.taxel_area_m2
+    }
+}
+
+/// A planar force and moment measured at a fingertip's centre (§3.3): the frame has its
+/// origin on the cylinder axis, x along the outward surface normal at θ = 0, y along
+/// increasing θ, and the moment is about the cylinder axis.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PlanarWrench {
+    /// Force along x, N.
+    pub fx_n: f64,
+    /// Force along y, N.
+    pub fy_n: f64,
+    /// Moment about the cylinder axis, N·m.
+    pub m_nm: f64,
+}
+
+/// What one finger senses. Each channel is `None` when the plant's finger has no such
+/// sensor (or it has not delivered a first sample yet).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct FingerPercepts {
     /// Normal contact force on the fingertip, N (coarse sensing: a force sensor or the
     /// sum of a tactile array).
     pub contact_force_n: Option<Stamped<f64>>,
+    /// The tactile array's latest calibrated frame.
+    pub tactile: Option<Stamped<TactileFrame>>,
+    /// The fingertip's 3-axis force/torque sensor, decoded with its calibration matrix.
+    pub tip_wrench: Option<Stamped<PlanarWrench>>,
+    /// Stress-rate strips' filtered outputs, V (strip 0 at the most negative arc).
+    pub stress_rate_v: Option<Stamped<[f64; N_STRESS_STRIPS]>>,
+    /// Skin accelerometer output, m/s² along the surface normal.
+    pub skin_acceleration_m_s2: Option<Stamped<f64>>,
 }
 
 /// The typed snapshot of everything sensed at one control tick.

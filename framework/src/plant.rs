@@ -52,6 +52,18 @@ impl PlantSpec {
     }
 }
 
+/// Where and how an object truly touches a fingertip.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ContactPoint {
+    /// Arc length of the contact centre from the fingertip's θ = 0 line, m (the frame of
+    /// [`crate::TactileFrame`] and [`crate::PlanarWrench`]).
+    pub arc_m: f64,
+    /// Position of the contact centre along the fingertip axis, m.
+    pub axial_m: f64,
+    /// Tangential (shear) force on the fingertip along increasing θ, N.
+    pub tangential_force_n: f64,
+}
+
 /// The simulation's truth, for metrics and plots (never seen by the task).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GroundTruth {
@@ -63,6 +75,9 @@ pub struct GroundTruth {
     pub force_on_object_n: Vector3<f64>,
     /// Net torque the hand applies to the object about its origin, base frame, N·m.
     pub torque_on_object_nm: Vector3<f64>,
+    /// Per finger, where the object touches it (`None` out of contact, or when the plant
+    /// does not model contact location).
+    pub contact_point: [Option<ContactPoint>; N_FINGERS],
 }
 
 impl Default for GroundTruth {
@@ -72,6 +87,7 @@ impl Default for GroundTruth {
             contact_force_n: [0.0; N_FINGERS],
             force_on_object_n: Vector3::zeros(),
             torque_on_object_nm: Vector3::zeros(),
+            contact_point: [None; N_FINGERS],
         }
     }
 }

@@ -7,7 +7,7 @@ use crate::node::{Node, Status, TickContext, TickLog};
 use crate::percepts::Percepts;
 use crate::plant::Plant;
 use crate::time::Nanos;
-use crate::trace::{PerceptSummary, Trace, TraceRow};
+use crate::trace::{Trace, TraceRow};
 
 /// How long to run and with which seed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -144,7 +144,7 @@ impl<'a> Runner<'a> {
             status,
             command: command.velocity,
             mode: command.mode.kind(),
-            percepts: PerceptSummary::of(&self.percepts),
+            percepts: self.percepts,
             truth: self.plant.ground_truth(),
         });
         let next_ns = self.now_ns + self.period_ns;

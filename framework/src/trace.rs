@@ -61,8 +61,8 @@ pub struct TraceRow {
     pub command: AxisVector,
     /// Its control mode.
     pub mode: ModeKind,
-    /// What was sensed.
-    pub percepts: PerceptSummary,
+    /// Everything that was sensed (the CSV and JSON Lines keep a [`PerceptSummary`]).
+    pub percepts: Percepts,
     /// What was true.
     pub truth: GroundTruth,
 }
@@ -151,7 +151,7 @@ impl Trace {
     }
 
     fn fields(&self, row: &TraceRow) -> Vec<Field> {
-        let p = &row.percepts;
+        let p = &PerceptSummary::of(&row.percepts);
         let t = &row.truth;
         let (obj_pos, obj_yaw) = t
             .object_pose_in_base

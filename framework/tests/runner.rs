@@ -76,7 +76,7 @@ fn a_task_runs_to_completion_on_the_noisy_plant() {
         assert_eq!(row.events, EventMask::EMPTY);
         assert_eq!(row.mode, ModeKind::Velocity);
         // The command is the node's P law on what it sensed, on vx only.
-        let sensed = row.percepts.tool_position_m.x;
+        let sensed = PerceptSummary::of(&row.percepts).tool_position_m.x;
         approx::assert_abs_diff_eq!(
             row.command[Axis::Vx.index()],
             GAIN * (TARGET_M - sensed),
@@ -261,7 +261,10 @@ fn the_csv_has_the_header_and_one_line_per_tick() {
         assert_eq!(fields[col("mode")], "Velocity");
         // Numbers round-trip exactly.
         assert_eq!(num("cmd_vx"), row.command[Axis::Vx.index()]);
-        assert_eq!(num("tool_x"), row.percepts.tool_position_m.x);
+        assert_eq!(
+            num("tool_x"),
+            PerceptSummary::of(&row.percepts).tool_position_m.x
+        );
         assert_eq!(num("object_x"), true_x(row));
         assert_eq!(num("finger1_force"), 0.0);
     }
@@ -299,7 +302,10 @@ fn the_jsonl_has_one_object_per_tick_with_the_csv_keys() {
         // round-trip exactly, and through serde_json to a relative 1e-15.
         for (key, value) in [
             ("cmd_vx", row.command[Axis::Vx.index()]),
-            ("tool_x", row.percepts.tool_position_m.x),
+            (
+                "tool_x",
+                PerceptSummary::of(&row.percepts).tool_position_m.x,
+            ),
             ("object_x", true_x(row)),
         ] {
             assert_eq!(
@@ -325,7 +331,7 @@ fn missing_channels_are_empty_in_csv_and_null_in_json_and_events_are_named() {
         status: Status::Running,
         command: deft_framework::AxisVector::zeros(),
         mode: ModeKind::ForceFloat,
-        percepts: PerceptSummary::of(&deft_framework::Percepts::default()),
+        percepts: deft_framework::Percepts::default(),
         truth: GroundTruth::default(),
     };
     trace.record(row);

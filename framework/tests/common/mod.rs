@@ -354,6 +354,7 @@ impl Plant for NoisyIntegrator {
         let f = (self.finger_force)(self.t);
         percepts.fingers = [FingerPercepts {
             contact_force_n: Some(stamp(f)),
+            ..FingerPercepts::default()
         }; N_FINGERS];
     }
 
@@ -364,6 +365,7 @@ impl Plant for NoisyIntegrator {
             contact_force_n: [f; N_FINGERS],
             force_on_object_n: Vector3::zeros(),
             torque_on_object_nm: Vector3::zeros(),
+            contact_point: [None; N_FINGERS],
         }
     }
 

@@ -234,6 +234,8 @@ impl Plant for IntegratorPlant {
             contact_force_n: self.contact_force_n,
             force_on_object_n: force_n,
             torque_on_object_nm: torque_nm,
+            // Flat pads have no fingertip surface to locate a contact on.
+            contact_point: [None; N_FINGERS],
         }
     }
 

@@ -33,6 +33,7 @@ fn percepts_with_forces(f0: f64, f1: f64) -> Percepts {
             sampled_ns: 0,
             fresh: true,
         }),
+        ..FingerPercepts::default()
     };
     Percepts {
         fingers: [finger(f0), finger(f1)],
