@@ -4,9 +4,12 @@
 //!   and a rigid box, for the framework's tests and first examples.
 //! - [`geometry`]: the one place where nalgebra types cross into parry's.
 //! - [`noise`]: seeded sensor noise and quantisation shared by every plant.
+//! - [`sensors`]: sensor physics (tactile array, fingertip force/torque, stress rate,
+//!   skin accelerometer and finger force sensor).
 
 #![warn(missing_docs)]
 
 pub mod geometry;
 pub mod integrator;
 pub mod noise;
+pub mod sensors;

@@ -7,8 +7,11 @@
 //! - [`grasp`]: the force-feedback grasp primitives of §4.2.2 (eq 4.3–4.5) on the
 //!   fingers' normal-force channel.
 
+pub mod analysis;
+pub mod detect;
 pub mod grasp;
 pub mod motion;
+pub mod perception;
 
 pub use grasp::{IncreaseGraspForce, MakeContact, MakeTwoFingerContact};
 pub use motion::{MoveTo, StayOnLine, TurnTo};

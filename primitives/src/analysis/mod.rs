@@ -1,0 +1,3 @@
+//! Analysis formulas of the thesis, as functions.
+
+pub mod transient;

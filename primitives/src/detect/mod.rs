@@ -1,0 +1,1 @@
+//! Detectors that turn percepts into events (contact, break of contact, incipient slip).
