@@ -7,7 +7,7 @@
 
 use crate::axes::{Axis, AxisSet};
 use crate::command::{AxisVector, ControlMode};
-use crate::linalg::RowSvd;
+use crate::linalg::TaskSolve;
 
 /// Most task rows one effort can hold. Twelve covers a stereo point-to-point task
 /// (4 image coordinates) stacked with axis tasks on every axis, with room to spare.
@@ -149,7 +149,7 @@ impl Effort {
     /// The command velocity that best realises this effort on its own: the damped
     /// least-squares solution `s = J⁺ ẋ` (eq 4.2 with `ẋ = −e`). Unconstrained axes get 0.
     pub fn solve(&self) -> AxisVector {
-        RowSvd::of(self.jacobian()).damped_solve(self.task_velocity())
+        TaskSolve::of(self.jacobian(), self.task_velocity()).solution
     }
 }
 

@@ -6,7 +6,7 @@ mod prioritized;
 mod serial;
 
 pub use orthogonal::{Orthogonal, OverlapError};
-pub use prioritized::Prioritized;
+pub use prioritized::{Prioritized, combine_prioritized};
 pub use serial::Serial;
 
 use crate::needs::Needs;

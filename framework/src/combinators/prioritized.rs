@@ -2,7 +2,7 @@
 
 use crate::command::AxisVector;
 use crate::effort::Effort;
-use crate::linalg::{NullSpace, RowSvd};
+use crate::linalg::{NullSpace, TaskSolve};
 use crate::needs::Needs;
 use crate::node::{Node, Status, TickContext};
 
@@ -19,10 +19,10 @@ use crate::node::{Node, Status, TickContext};
 /// higher level constrains, whatever the levels' Jacobians. (Projecting each level only
 /// by its parent's null space, `N₁(s₂ + N₂ s₃)`, would let level 3 leak into level 2.)
 ///
-/// `Jₖ⁺` is the singular-value-damped pseudo-inverse of [`RowSvd::damped_solve`], so a
-/// singular Jacobian gives a finite command, while a well-conditioned one is met
-/// exactly. The null-space projector is built from the undamped row space, so damping
-/// never lets a lower level leak into a higher one.
+/// `Jₖ⁺` is the singular-value-damped pseudo-inverse of [`TaskSolve`], so a singular
+/// Jacobian gives a finite command, while a well-conditioned one is met exactly. The
+/// null-space projector is built from the undamped row space, so damping never lets a
+/// lower level leak into a higher one.
 ///
 /// The result is emitted as task rows along an orthonormal basis `qᵢ` of every direction
 /// the hierarchy constrains, with desired velocities `qᵢ·s`: solving them alone gives
@@ -49,11 +49,11 @@ pub fn combine_prioritized(levels: &[Effort]) -> (AxisVector, NullSpace) {
     let mut s = AxisVector::zeros();
     let mut null_space = NullSpace::full();
     for level in levels {
-        let svd = RowSvd::of(level.jacobian());
-        let mut contribution = svd.damped_solve(level.task_velocity());
+        let task = TaskSolve::of(level.jacobian(), level.task_velocity());
+        let mut contribution = task.solution;
         null_space.project(&mut contribution);
         s += contribution;
-        for v in svd.row_space() {
+        for v in task.row_space() {
             null_space.constrain(v);
         }
     }
