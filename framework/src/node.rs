@@ -21,6 +21,11 @@ pub enum Status {
 }
 
 impl Status {
+    /// `Done` if the goal is met, else `Running`: the status of a servo primitive.
+    pub const fn done_if(met: bool) -> Status {
+        if met { Status::Done } else { Status::Running }
+    }
+
     /// The name used in traces.
     pub const fn name(self) -> &'static str {
         match self {
@@ -108,8 +113,11 @@ pub trait Node: Send {
 
     /// Called when the node becomes active (entering its phase, or its turn in a
     /// `Serial`), before its first tick. Latch here whatever the node measures
-    /// relative to its start (initial pose, phase time); reset internal state.
-    fn start(&mut self, ctx: &TickContext);
+    /// relative to its start (initial pose, phase time); reset internal state. The
+    /// default does nothing, for nodes that keep no state between ticks.
+    fn start(&mut self, ctx: &TickContext) {
+        let _ = ctx;
+    }
 
     /// Called once per control period while active. Reads percepts, appends task rows
     /// (and optionally a mode request) to `effort`, and reports status. Must not remove
@@ -118,8 +126,10 @@ pub trait Node: Send {
 
     /// Called when the node stops being active: its phase was left, its `Serial` moved
     /// on, or the run ended. Release or reset what `start` latched. Always runs before
-    /// the next node in the same slot is started.
-    fn halt(&mut self, ctx: &TickContext);
+    /// the next node in the same slot is started. The default does nothing.
+    fn halt(&mut self, ctx: &TickContext) {
+        let _ = ctx;
+    }
 
     /// Names of the phases if this node is a phase machine (used to label traces).
     fn phase_names(&self) -> Vec<String> {

@@ -26,8 +26,6 @@ impl Node for IncreaseGraspForce {
         Needs::new(AxisSet::EMPTY.with(Axis::Grip), &[SensorKind::FingerForce])
     }
 
-    fn start(&mut self, _: &TickContext) {}
-
     fn tick(&mut self, ctx: &TickContext, effort: &mut Effort) -> Status {
         let Some([f0, f1]) = super::finger_forces(ctx.percepts) else {
             effort.push_axis(Axis::Grip, 0.0);
@@ -35,14 +33,8 @@ impl Node for IncreaseGraspForce {
         };
         let average = (f0 + f1) / 2.0;
         effort.push_axis(Axis::Grip, -self.gain * (self.force_n - average));
-        if (average - self.force_n).abs() <= self.tolerance_n {
-            Status::Done
-        } else {
-            Status::Running
-        }
+        Status::done_if((average - self.force_n).abs() <= self.tolerance_n)
     }
-
-    fn halt(&mut self, _: &TickContext) {}
 }
 
 #[cfg(test)]

@@ -50,14 +50,8 @@ impl Node for MakeContact {
             self.speed_m_s
         };
         effort.push_axis(Axis::Grip, -closing);
-        if self.touched {
-            Status::Done
-        } else {
-            Status::Running
-        }
+        Status::done_if(self.touched)
     }
-
-    fn halt(&mut self, _: &TickContext) {}
 }
 
 #[cfg(test)]

@@ -30,8 +30,6 @@ impl Node for MakeTwoFingerContact {
         )
     }
 
-    fn start(&mut self, _: &TickContext) {}
-
     fn tick(&mut self, ctx: &TickContext, effort: &mut Effort) -> Status {
         let Some([f0, f1]) = super::finger_forces(ctx.percepts) else {
             effort.push_axis(Axis::Vy, 0.0);
@@ -43,14 +41,8 @@ impl Node for MakeTwoFingerContact {
         effort.push_axis(Axis::Vy, (c1 - c0) / 2.0);
         effort.push_axis(Axis::Grip, -(c0 + c1));
         let met = |f: f64| (f - self.force_n).abs() <= self.tolerance_n;
-        if met(f0) && met(f1) {
-            Status::Done
-        } else {
-            Status::Running
-        }
+        Status::done_if(met(f0) && met(f1))
     }
-
-    fn halt(&mut self, _: &TickContext) {}
 }
 
 #[cfg(test)]

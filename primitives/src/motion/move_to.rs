@@ -27,8 +27,6 @@ impl Node for MoveTo {
         Needs::new(AxisSet::TRANSLATION, &[SensorKind::ToolPose])
     }
 
-    fn start(&mut self, _: &TickContext) {}
-
     fn tick(&mut self, ctx: &TickContext, effort: &mut Effort) -> Status {
         let Some(tool) = super::tool(ctx.percepts) else {
             return Status::Running;
@@ -40,14 +38,8 @@ impl Node for MoveTo {
                 self.gain * error.dot(&axis),
             );
         }
-        if error.norm() <= self.tolerance_m {
-            Status::Done
-        } else {
-            Status::Running
-        }
+        Status::done_if(error.norm() <= self.tolerance_m)
     }
-
-    fn halt(&mut self, _: &TickContext) {}
 }
 
 #[cfg(test)]

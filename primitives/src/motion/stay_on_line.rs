@@ -29,8 +29,6 @@ impl Node for StayOnLine {
         Needs::new(AxisSet::TRANSLATION, &[SensorKind::ToolPose])
     }
 
-    fn start(&mut self, _: &TickContext) {}
-
     fn tick(&mut self, ctx: &TickContext, effort: &mut Effort) -> Status {
         let Some(tool) = super::tool(ctx.percepts) else {
             return Status::Running;
@@ -50,14 +48,8 @@ impl Node for StayOnLine {
         for n in [n1, n2] {
             effort.push_row(super::linear_row(&tool, &n), self.gain * off_line.dot(&n));
         }
-        if off_line.norm() <= self.tolerance_m {
-            Status::Done
-        } else {
-            Status::Running
-        }
+        Status::done_if(off_line.norm() <= self.tolerance_m)
     }
-
-    fn halt(&mut self, _: &TickContext) {}
 }
 
 #[cfg(test)]

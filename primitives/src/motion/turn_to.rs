@@ -35,8 +35,6 @@ impl Node for TurnTo {
         Needs::new(AxisSet::ROTATION, &[SensorKind::ToolPose])
     }
 
-    fn start(&mut self, _: &TickContext) {}
-
     fn tick(&mut self, ctx: &TickContext, effort: &mut Effort) -> Status {
         let Some(tool) = super::tool(ctx.percepts) else {
             return Status::Running;
@@ -44,14 +42,8 @@ impl Node for TurnTo {
         let yaw = tool.pose_in_base.rotation.euler_angles().2;
         let error = wrap(self.yaw_rad - yaw);
         effort.push_row(super::angular_row(&tool, &Vector3::z()), self.gain * error);
-        if error.abs() <= self.tolerance_rad {
-            Status::Done
-        } else {
-            Status::Running
-        }
+        Status::done_if(error.abs() <= self.tolerance_rad)
     }
-
-    fn halt(&mut self, _: &TickContext) {}
 }
 
 #[cfg(test)]
