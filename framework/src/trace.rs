@@ -9,7 +9,7 @@ use nalgebra::Vector3;
 use crate::command::{AxisVector, ModeKind};
 use crate::events::EventMask;
 use crate::node::Status;
-use crate::percepts::{N_FINGERS, Percepts};
+use crate::percepts::{N_FINGERS, N_STRESS_STRIPS, Percepts};
 use crate::plant::GroundTruth;
 use crate::time::{Nanos, nanos_to_seconds};
 
@@ -26,6 +26,14 @@ pub struct PerceptSummary {
     pub wrist_force_n: f64,
     /// Sensed normal force per finger, N.
     pub finger_force_n: [f64; N_FINGERS],
+    /// Total force of each finger's tactile frame, N.
+    pub tactile_force_n: [f64; N_FINGERS],
+    /// Each fingertip sensor's `[fx, fy, m]` (N, N, N·m).
+    pub tip_wrench: [[f64; 3]; N_FINGERS],
+    /// Each finger's stress-rate strips, V.
+    pub stress_rate_v: [[f64; N_STRESS_STRIPS]; N_FINGERS],
+    /// Each finger's skin accelerometer, m/s².
+    pub skin_acceleration_m_s2: [f64; N_FINGERS],
 }
 
 impl PerceptSummary {
@@ -41,6 +49,26 @@ impl PerceptSummary {
             wrist_force_n: p.wrist.map_or(f64::NAN, |w| w.value.force_n.norm()),
             finger_force_n: std::array::from_fn(|i| {
                 p.fingers[i].contact_force_n.map_or(f64::NAN, |s| s.value)
+            }),
+            tactile_force_n: std::array::from_fn(|i| {
+                p.fingers[i]
+                    .tactile
+                    .map_or(f64::NAN, |s| s.value.total_force_n())
+            }),
+            tip_wrench: std::array::from_fn(|i| {
+                p.fingers[i].tip_wrench.map_or([f64::NAN; 3], |s| {
+                    [s.value.fx_n, s.value.fy_n, s.value.m_nm]
+                })
+            }),
+            stress_rate_v: std::array::from_fn(|i| {
+                p.fingers[i]
+                    .stress_rate_v
+                    .map_or([f64::NAN; N_STRESS_STRIPS], |s| s.value)
+            }),
+            skin_acceleration_m_s2: std::array::from_fn(|i| {
+                p.fingers[i]
+                    .skin_acceleration_m_s2
+                    .map_or(f64::NAN, |s| s.value)
             }),
         }
     }
@@ -180,6 +208,17 @@ impl Trace {
         f.extend(t.contact_force_n.map(Field::Num));
         f.extend(t.force_on_object_n.iter().map(|&x| Field::Num(x)));
         f.extend(t.torque_on_object_nm.iter().map(|&x| Field::Num(x)));
+        for i in 0..N_FINGERS {
+            f.push(Field::Num(p.tactile_force_n[i]));
+            f.extend(p.tip_wrench[i].map(Field::Num));
+            f.extend(p.stress_rate_v[i].map(Field::Num));
+            f.push(Field::Num(p.skin_acceleration_m_s2[i]));
+            let contact = t.contact_point[i];
+            f.push(Field::Num(contact.map_or(f64::NAN, |c| c.arc_m)));
+            f.push(Field::Num(
+                contact.map_or(f64::NAN, |c| c.tangential_force_n),
+            ));
+        }
         f
     }
 }
@@ -190,9 +229,11 @@ enum Field {
 }
 
 /// Column names of the CSV trace (and keys of the JSON Lines trace), in order. Units:
-/// seconds, metres, radians, newtons, newton-metres; `cmd_*` in the tool frame, `true_*`
-/// and `object_*` from the simulation's ground truth in the base frame.
-pub const CSV_HEADER: [&str; 32] = [
+/// seconds, metres, radians, newtons, newton-metres, volts; `cmd_*` in the tool frame,
+/// `true_*` and `object_*` from the simulation's ground truth in the base frame,
+/// `finger*_tip_*` in the fingertip frame, `finger*_sr*` the stress-rate strips,
+/// `true_finger*_arc` the contact centre's arc position on the fingertip.
+pub const CSV_HEADER: [&str; 54] = [
     "t_s",
     "phase",
     "events",
@@ -225,4 +266,26 @@ pub const CSV_HEADER: [&str; 32] = [
     "object_tx",
     "object_ty",
     "object_tz",
+    "finger0_tactile_force",
+    "finger0_tip_fx",
+    "finger0_tip_fy",
+    "finger0_tip_m",
+    "finger0_sr1",
+    "finger0_sr2",
+    "finger0_sr3",
+    "finger0_sr4",
+    "finger0_accel",
+    "true_finger0_arc",
+    "true_finger0_shear",
+    "finger1_tactile_force",
+    "finger1_tip_fx",
+    "finger1_tip_fy",
+    "finger1_tip_m",
+    "finger1_sr1",
+    "finger1_sr2",
+    "finger1_sr3",
+    "finger1_sr4",
+    "finger1_accel",
+    "true_finger1_arc",
+    "true_finger1_shear",
 ];

@@ -65,6 +65,7 @@ impl Builder<'_> {
                 target_in_base: vec3(s.target),
                 gain: s.gain,
                 tolerance_m: s.tolerance,
+                max_speed_m_s: s.speed,
             }),
             NodeSpec::StayOnLine(s) => Box::new(prim::StayOnLine {
                 point_in_base: vec3(s.point),

@@ -164,6 +164,13 @@ pub fn positive(x: &f64, c: &mut Checker) {
     }
 }
 
+/// `#[check(positive_if_set)]`: an optional number, if given, must be > 0.
+pub fn positive_if_set(x: &Option<f64>, c: &mut Checker) {
+    if let Some(x) = x {
+        positive(x, c);
+    }
+}
+
 /// `#[check(non_negative)]`: the number must be ≥ 0.
 pub fn non_negative(x: &f64, c: &mut Checker) {
     if x.is_finite() && *x < 0.0 {

@@ -4,8 +4,10 @@ use deft_framework::{AxisSet, Effort, Needs, Node, SensorKind, Status, TickConte
 use nalgebra::Vector3;
 
 /// Drives the tool origin to `target_in_base` with the proportional law
-/// `ṗ = gain · (target − p)` on the three base-frame directions, expressed as three task
-/// rows over `vx vy vz` (so it composes with other tasks under `Prioritized`).
+/// `ṗ = gain · (target − p)`, its speed capped at `max_speed_m_s` if set (so a path of
+/// `MoveTo`s runs at constant speed and turns its corners with whatever acceleration the
+/// plant can give), on the three base-frame directions, expressed as three task rows over
+/// `vx vy vz` (so it composes with other tasks under `Prioritized`).
 /// Done while within `tolerance_m`; keeps servoing after that, so it holds the point.
 /// Without a tool-pose sample yet it asks for nothing and keeps running.
 #[derive(Clone, Debug)]
@@ -16,6 +18,8 @@ pub struct MoveTo {
     pub gain: f64,
     /// Distance under which the goal counts as met, m.
     pub tolerance_m: f64,
+    /// Speed cap, m/s (`None`: none).
+    pub max_speed_m_s: Option<f64>,
 }
 
 impl Node for MoveTo {
@@ -32,11 +36,14 @@ impl Node for MoveTo {
             return Status::Running;
         };
         let error = self.target_in_base - tool.pose_in_base.translation.vector;
+        let mut velocity = error * self.gain;
+        if let Some(cap) = self.max_speed_m_s
+            && velocity.norm() > cap
+        {
+            velocity *= cap / velocity.norm();
+        }
         for axis in [Vector3::x(), Vector3::y(), Vector3::z()] {
-            effort.push_row(
-                super::linear_row(&tool, &axis),
-                self.gain * error.dot(&axis),
-            );
+            effort.push_row(super::linear_row(&tool, &axis), velocity.dot(&axis));
         }
         Status::done_if(error.norm() <= self.tolerance_m)
     }
@@ -53,6 +60,7 @@ mod tests {
             target_in_base: Vector3::new(0.1, 0.0, 0.0),
             gain: 2.0,
             tolerance_m: 0.001,
+            max_speed_m_s: None,
         };
         let mut h = Harness::new(node, 10_000_000);
         // Tool yawed by +90°: base +x is tool −y.
@@ -66,11 +74,33 @@ mod tests {
     }
 
     #[test]
+    fn the_speed_cap_keeps_the_direction() {
+        let node = MoveTo {
+            target_in_base: Vector3::new(0.3, 0.4, 0.0),
+            gain: 10.0,
+            tolerance_m: 0.001,
+            max_speed_m_s: Some(0.04),
+        };
+        let mut h = Harness::new(node, 10_000_000);
+        let s = h
+            .tick(&super::super::percepts_at(Vector3::zeros(), 0.0))
+            .effort
+            .solve();
+        approx::assert_abs_diff_eq!(s[Axis::Vx.index()], 0.024, epsilon = 1e-12);
+        approx::assert_abs_diff_eq!(s[Axis::Vy.index()], 0.032, epsilon = 1e-12);
+        // Near the goal the proportional law is below the cap and takes over.
+        let near = super::super::percepts_at(Vector3::new(0.3, 0.399, 0.0), 0.0);
+        let s = h.tick(&near).effort.solve();
+        approx::assert_abs_diff_eq!(s[Axis::Vy.index()], 0.01, epsilon = 1e-12);
+    }
+
+    #[test]
     fn done_within_tolerance_and_idle_without_pose() {
         let node = MoveTo {
             target_in_base: Vector3::new(0.1, 0.2, 0.3),
             gain: 1.0,
             tolerance_m: 0.001,
+            max_speed_m_s: None,
         };
         let mut h = Harness::new(node, 10_000_000);
         let none = h.tick(&deft_framework::Percepts::default());

@@ -38,6 +38,7 @@ fn ron_type(ty: &str) -> String {
 fn ron_default(default: &str) -> String {
     match default {
         "Vec::new()" => "[]".into(),
+        "None" => "None".into(),
         "Some(ObjectSpec::Box(BoxSpec::default()))" => "Box() (all defaults)".into(),
         other => other.trim_start_matches("ForceSourceSpec::").into(),
     }

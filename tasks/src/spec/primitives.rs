@@ -1,11 +1,12 @@
 //! Specs of the primitives (leaf nodes).
 
-use crate::check::{non_negative, nonzero_vector, positive};
+use crate::check::{non_negative, nonzero_vector, positive, positive_if_set};
 use crate::ron_struct;
 
 ron_struct! {
-    /// Servo the tool origin to a point in the base frame (ṗ = gain·(target − p)), on
-    /// vx vy vz. Done while within `tolerance`; keeps holding the point after.
+    /// Servo the tool origin to a point in the base frame (ṗ = gain·(target − p), at most
+    /// `speed` if given), on vx vy vz. Done while within `tolerance`; keeps holding the
+    /// point after.
     MoveToSpec as "MoveTo" {
         /// Goal for the tool origin, base frame, m.
         target: (f64, f64, f64),
@@ -15,6 +16,9 @@ ron_struct! {
         /// Distance under which the goal counts as met, m.
         #[check(positive)]
         tolerance: f64 = 0.001,
+        /// Speed cap, m/s, or `None` for none.
+        #[check(positive_if_set)]
+        speed: Option<f64> = None,
     }
 }
 
