@@ -9,12 +9,14 @@ use deft_framework::{
     Phases, PlantSpec, Prioritized, SensorKind, Serial, Target, Transition, seconds_to_nanos,
 };
 use deft_primitives as prim;
+use deft_primitives::detect::{self, ContactSignal, Debounce, Fingers};
 use nalgebra::Vector3;
 
 use crate::check::Checker;
 use crate::source::did_you_mean;
 use crate::spec::{
-    EventSpec, ForceSourceSpec, NodeSpec, PhasesSpec, TargetSpec, TaskSpec, TransitionSpec,
+    EventSpec, FingerChoice, ForceSourceSpec, NodeSpec, PhasesSpec, SignalChoice, StripChoice,
+    TargetSpec, TaskSpec, TransitionSpec,
 };
 
 /// Deepest nesting of nodes a task may have (combinators and phase machines count).
@@ -269,7 +271,7 @@ impl Builder<'_> {
         let detector: Box<dyn Detector> = match spec {
             EventSpec::Done => Box::new(NodeDone),
             EventSpec::Failed => Box::new(NodeFailed),
-            EventSpec::After(s) => Box::new(After::new(seconds_to_nanos(s.seconds)?)),
+            EventSpec::After(s) => Box::new(After::new(nanos("seconds", s.seconds, c)?)),
             EventSpec::ForceAbove(s) => {
                 let source = match s.source {
                     ForceSourceSpec::Any => ForceSource::Any,
@@ -298,10 +300,108 @@ impl Builder<'_> {
                     source,
                 })
             }
+            EventSpec::Contact(s) => Box::new(detect::Contact::new(
+                fingers(s.finger),
+                contact_signal(&s.by),
+                debounce(s.debounce, s.hold, c)?,
+            )),
+            EventSpec::BreakContact(s) => Box::new(
+                detect::BreakContact::new(
+                    fingers(s.finger),
+                    contact_signal(&s.by),
+                    debounce(s.debounce, s.hold, c)?,
+                )
+                .assuming_contact(s.assume_contact),
+            ),
+            EventSpec::Slip(s) => Box::new(
+                detect::Slip::new(
+                    fingers(s.finger),
+                    s.threshold,
+                    contact_signal(&s.contact),
+                    debounce(s.debounce, s.hold, c)?,
+                )
+                .with_strips(strips(&s.strips))
+                .with_settle_ns(nanos("settle", s.settle, c)?)
+                .with_transient_v(s.transient)
+                .assuming_contact(s.assume_contact),
+            ),
         };
         self.check_plant(detector.kind().name(), detector.needs(), c);
         Some(detector)
     }
+}
+
+fn fingers(spec: FingerChoice) -> Fingers {
+    match spec {
+        FingerChoice::Any => Fingers::Any,
+        FingerChoice::Both => Fingers::Both,
+        FingerChoice::Finger(i) => Fingers::Finger(usize::from(i)),
+    }
+}
+
+fn contact_signal(spec: &SignalChoice) -> ContactSignal {
+    match spec {
+        SignalChoice::TactileSum(s) => ContactSignal::TactileSum {
+            threshold_n: s.threshold,
+        },
+        SignalChoice::StressRate(s) => ContactSignal::StressRate {
+            threshold_v: s.threshold,
+        },
+        SignalChoice::FingerForce(s) => ContactSignal::FingerForce {
+            threshold_n: s.threshold,
+        },
+        SignalChoice::FingertipForce(s) => ContactSignal::FingertipForce {
+            threshold_n: s.threshold,
+        },
+        SignalChoice::WristForce(s) => ContactSignal::WristForce {
+            threshold_n: s.threshold,
+        },
+    }
+}
+
+fn strips(spec: &StripChoice) -> [bool; deft_framework::N_STRESS_STRIPS] {
+    match spec {
+        StripChoice::All => [true; deft_framework::N_STRESS_STRIPS],
+        StripChoice::Edges => detect::EDGE_STRIPS,
+        StripChoice::Only(list) => {
+            let mut mask = [false; deft_framework::N_STRESS_STRIPS];
+            for &i in list {
+                if let Some(m) = mask.get_mut(usize::from(i)) {
+                    *m = true;
+                }
+            }
+            mask
+        }
+    }
+}
+
+/// The field `name` (seconds) in nanoseconds, or an error at it.
+fn nanos(name: &'static str, seconds: f64, c: &mut Checker) -> Option<u64> {
+    let ns = seconds_to_nanos(seconds);
+    if ns.is_none() {
+        c.field(name, |c| {
+            c.error(
+                format!(
+                    "`{name}` is out of range: {seconds:e} s does not fit the nanosecond clock"
+                ),
+                None,
+            )
+        });
+    }
+    ns
+}
+
+fn debounce(samples: u64, hold_s: f64, c: &mut Checker) -> Option<Debounce> {
+    let Ok(samples) = u32::try_from(samples) else {
+        c.field("debounce", |c| {
+            c.error(format!("`debounce` is too large: {samples}"), None)
+        });
+        return None;
+    };
+    Some(Debounce {
+        samples,
+        hold_ns: nanos("hold", hold_s, c)?,
+    })
 }
 
 fn phase_target(t: Target) -> Option<usize> {

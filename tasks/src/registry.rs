@@ -63,6 +63,21 @@ pub fn events() -> Vec<ItemDoc> {
         positional("Failed", "Failed", "The phase's node reported failed."),
         AfterSpec::DOC,
         ForceAboveSpec::DOC,
+        ContactSpec::DOC,
+        BreakContactSpec::DOC,
+        SlipSpec::DOC,
+    ]
+}
+
+/// Every signal contact can be sensed by: `by:` of `Contact` and `BreakContact`,
+/// `contact:` of `Slip`.
+pub fn contact_signals() -> Vec<ItemDoc> {
+    vec![
+        TactileSumSpec::DOC,
+        StressRateSpec::DOC,
+        FingerForceSpec::DOC,
+        FingertipForceSpec::DOC,
+        WristForceSpec::DOC,
     ]
 }
 
@@ -205,6 +220,11 @@ pub fn sections() -> Vec<Section> {
             title: "Events",
             intro: "The first element of a transition `(event, target)` in `on:` and `guards:`.",
             items: events(),
+        },
+        Section {
+            title: "Contact signals",
+            intro: "What `by:` of Contact and BreakContact, and `contact:` of Slip, can be.",
+            items: contact_signals(),
         },
         Section {
             title: "Targets",

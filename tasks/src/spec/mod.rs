@@ -12,7 +12,9 @@ mod scenario;
 mod task;
 
 pub use event::{
-    AfterSpec, EventSpec, ForceAboveSpec, ForceSourceSpec, TargetSpec, TransitionSpec,
+    AfterSpec, BreakContactSpec, ContactSpec, EventSpec, FingerChoice, FingerForceSpec,
+    FingertipForceSpec, ForceAboveSpec, ForceSourceSpec, SignalChoice, SlipSpec, StressRateSpec,
+    StripChoice, TactileSumSpec, TargetSpec, TransitionSpec, WristForceSpec,
 };
 pub use expect::{
     BandSpec, Expectation, FinalGraspForceSpec, MetricBandSpec, MetricSpec, ThesisRowSpec,

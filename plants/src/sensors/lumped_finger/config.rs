@@ -1,0 +1,303 @@
+//! Parameters of the time-domain lumped fingertip: the thesis's masses and springs, the
+//! small dampers that let it settle, the sensor read-outs, and the base vibration.
+
+use serde::Serialize;
+use thiserror::Error;
+
+use deft_framework::SampleRate;
+
+/// Everything that defines a [`super::LumpedFinger`]. Units are in the field names.
+///
+/// The default is the thesis's fingertip (§2.3.1) on the smooth direct-drive planar hand
+/// (§2.3.2): no base vibration. [`LumpedFingerConfig::geared_arm`] is the same fingertip
+/// on the geared industrial arm of Fig 2.9–2.11.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct LumpedFingerConfig {
+    /// Force-sensor flexure stiffness `k_1`, N/m (> 0). Thesis: 720,000.
+    pub k1_n_per_m: f64,
+    /// Foam and skin stiffness `k_f`, N/m (> 0). Thesis: 1100.
+    pub kf_n_per_m: f64,
+    /// Skin stiffness under the accelerometer `k_a`, N/m (> 0). Thesis: 2000.
+    pub ka_n_per_m: f64,
+    /// Accelerometer mass `m_a`, kg (> 0). Thesis: 0.0005.
+    pub ma_kg: f64,
+    /// Fingertip mass `m_f`, kg (> 0). Thesis: 0.028.
+    pub mf_kg: f64,
+    /// Force-sensor flexure damping `b_1`, N·s/m (≥ 0). The thesis's equations have
+    /// none; the default 5.68 gives the fingertip mode a damping ratio of 0.02, so it
+    /// rings for about 20 cycles (Fig 2.10a) and then settles.
+    pub b1_n_s_per_m: f64,
+    /// Foam and skin damping `b_f`, N·s/m (≥ 0). Default 0.01: its zero at
+    /// `k_f/b_f` = 17.5 kHz is far above every band of interest, so the skin force keeps
+    /// the thesis's shape (a larger value tilts the stress rate above +6 dB/octave).
+    pub bf_n_s_per_m: f64,
+    /// Skin damping under the accelerometer `b_a`, N·s/m (≥ 0). Default 0.1: a damping
+    /// ratio of 0.05 (Q = 10) on the 318 Hz accelerometer mode.
+    pub ba_n_s_per_m: f64,
+    /// Largest internal integration step, s (> 0). [`super::LumpedFinger::step`] splits a
+    /// longer physics step into equal sub-steps no longer than this. Default 0.1 ms:
+    /// ω·h = 0.51 on the 808 Hz mode, where RK4 is stable (limit 2.8) and its frequency
+    /// error is below 0.01 %. Rejected if ω·h would exceed 2 on the fastest mode.
+    pub max_substep_s: f64,
+    /// Force sensor: standard deviation of the electrical noise on each reading, N (≥ 0).
+    /// Default 0.002 N (surface-mount strain-gauge electronics, §2.2.1).
+    pub force_noise_n: f64,
+    /// Skin accelerometer sensitivity including its amplifier, V per m/s² (> 0).
+    /// Default 2.5: the Piezotron's ≈ 1 mV/(m/s²) behind a ×2500 gain, a gain high
+    /// enough to see a slow contact; the A/D's ±10 V is then ±4 m/s² (0.4 g), which the
+    /// geared arm's transmission noise exceeds (Fig 2.10b).
+    pub accelerometer_v_per_m_s2: f64,
+    /// A/D input range of the accelerometer channel, ±V (> 0). Thesis: 10 V (Fig 2.10b).
+    pub accelerometer_range_v: f64,
+    /// Standard deviation of the accelerometer's electrical noise on each reading, V (≥ 0).
+    /// Default 0.005.
+    pub accelerometer_noise_v: f64,
+    /// Sampling of the force-sensor channel. Default 3 kHz, no latency.
+    pub force_rate: SampleRate,
+    /// Sampling of the accelerometer channel. Default 3 kHz, no latency.
+    pub accelerometer_rate: SampleRate,
+    /// Vibration of the finger's base from the manipulator's transmission. Default none.
+    pub disturbance: BaseDisturbance,
+    /// First of the three noise streams this finger draws from (base vibration, force
+    /// noise, accelerometer noise use `noise_stream`, `+ 1`, `+ 2`). Give each finger of
+    /// a plant its own so their noise is independent. Default 0.
+    pub noise_stream: u64,
+}
+
+/// 3 kHz with no latency.
+const THREE_KHZ: SampleRate = SampleRate {
+    period_ns: 333_333,
+    latency_ns: 0,
+};
+
+impl Default for LumpedFingerConfig {
+    fn default() -> Self {
+        LumpedFingerConfig {
+            k1_n_per_m: 720_000.0,
+            kf_n_per_m: 1100.0,
+            ka_n_per_m: 2000.0,
+            ma_kg: 0.0005,
+            mf_kg: 0.028,
+            b1_n_s_per_m: 5.68,
+            bf_n_s_per_m: 0.01,
+            ba_n_s_per_m: 0.1,
+            max_substep_s: 1e-4,
+            force_noise_n: 0.002,
+            accelerometer_v_per_m_s2: 2.5,
+            accelerometer_range_v: 10.0,
+            accelerometer_noise_v: 0.005,
+            force_rate: THREE_KHZ,
+            accelerometer_rate: THREE_KHZ,
+            disturbance: BaseDisturbance::None,
+            noise_stream: 0,
+        }
+    }
+}
+
+impl LumpedFingerConfig {
+    /// The thesis's fingertip on the geared industrial arm (American Cimflex Merlin,
+    /// Fig 2.9): [`GearedVibration::default`] on the base.
+    pub fn geared_arm() -> Self {
+        LumpedFingerConfig {
+            disturbance: BaseDisturbance::Geared(GearedVibration::default()),
+            ..LumpedFingerConfig::default()
+        }
+    }
+
+    /// Checks every field, so a bad scenario is reported with the field instead of
+    /// producing NaNs or an unstable integration mid-run.
+    pub fn validate(&self) -> Result<(), LumpedFingerConfigError> {
+        positive("k1_n_per_m", self.k1_n_per_m)?;
+        positive("kf_n_per_m", self.kf_n_per_m)?;
+        positive("ka_n_per_m", self.ka_n_per_m)?;
+        positive("ma_kg", self.ma_kg)?;
+        positive("mf_kg", self.mf_kg)?;
+        non_negative("b1_n_s_per_m", self.b1_n_s_per_m)?;
+        non_negative("bf_n_s_per_m", self.bf_n_s_per_m)?;
+        non_negative("ba_n_s_per_m", self.ba_n_s_per_m)?;
+        positive("max_substep_s", self.max_substep_s)?;
+        non_negative("force_noise_n", self.force_noise_n)?;
+        positive("accelerometer_v_per_m_s2", self.accelerometer_v_per_m_s2)?;
+        positive("accelerometer_range_v", self.accelerometer_range_v)?;
+        non_negative("accelerometer_noise_v", self.accelerometer_noise_v)?;
+        if self.force_rate.period_ns == 0 {
+            return reject("force_rate.period_ns", 0, "must be positive");
+        }
+        if self.accelerometer_rate.period_ns == 0 {
+            return reject("accelerometer_rate.period_ns", 0, "must be positive");
+        }
+        if let BaseDisturbance::Geared(g) = &self.disturbance {
+            g.validate()?;
+        }
+        let fastest = self.fastest_rate_rad_s();
+        if fastest * self.max_substep_s > MAX_OMEGA_H {
+            return reject(
+                "max_substep_s",
+                self.max_substep_s,
+                "is too long for the fastest mode of the finger (ω·h must be ≤ 2 for RK4)",
+            );
+        }
+        Ok(())
+    }
+
+    /// The magnitude of the fastest eigenvalue of the finger's dynamics (and of the base
+    /// vibration's shaping filter), rad/s: what limits the integration step.
+    pub fn fastest_rate_rad_s(&self) -> f64 {
+        // Skin held (the stiffer case: k_1 + k_f on the fingertip mass).
+        let fingertip = oscillator_rate(
+            self.mf_kg,
+            self.b1_n_s_per_m + self.bf_n_s_per_m,
+            self.k1_n_per_m + self.kf_n_per_m,
+        );
+        let accelerometer = oscillator_rate(self.ma_kg, self.ba_n_s_per_m, self.ka_n_per_m);
+        let vibration = match &self.disturbance {
+            BaseDisturbance::None => 0.0,
+            BaseDisturbance::Geared(g) => {
+                let w = std::f64::consts::TAU * g.random_centre_hz;
+                oscillator_rate(1.0, 2.0 * g.random_damping_ratio * w, w * w)
+            }
+        };
+        fingertip.max(accelerometer).max(vibration)
+    }
+}
+
+/// RK4 is stable on an undamped oscillator up to ω·h = 2.83; 2 leaves margin for damping.
+const MAX_OMEGA_H: f64 = 2.0;
+
+/// Largest root magnitude of `m λ² + b λ + k`, rad/s.
+fn oscillator_rate(m: f64, b: f64, k: f64) -> f64 {
+    let disc = b * b - 4.0 * m * k;
+    if disc < 0.0 {
+        (k / m).sqrt()
+    } else {
+        (b + disc.sqrt()) / (2.0 * m)
+    }
+}
+
+/// How the finger's base moves beyond what the caller commands.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub enum BaseDisturbance {
+    /// A smooth direct drive (the planar hand, §2.3.2): the base moves exactly as asked.
+    #[default]
+    None,
+    /// A geared transmission (the Merlin arm, Fig 2.10–2.11).
+    Geared(GearedVibration),
+}
+
+/// Transmission vibration of a geared manipulator at the fingertip's base, along the
+/// fingertip's normal: a band of random vibration (the arm's structure excited by the
+/// gears) plus a gear-mesh tone whose frequency is proportional to the drive speed.
+///
+/// Both vanish when the drive stands still. The random part's RMS grows in proportion
+/// to the speed; the tone is a fixed transmission error (a displacement), so its
+/// acceleration grows with the square of the mesh frequency.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct GearedVibration {
+    /// Drive speed at which the amplitudes below hold, m/s (> 0). Default 0.02 (the
+    /// thesis's 2 cm/s approach).
+    pub reference_speed_m_s: f64,
+    /// RMS acceleration of the random part at the reference speed, m/s² (≥ 0).
+    /// Default 0.4.
+    pub random_rms_m_s2: f64,
+    /// Centre of the random part's band, Hz (> 0). Default 300: "high frequency
+    /// resonance" of the arm's structure, in the accelerometer's band (318 Hz) and well
+    /// below the force sensor's (808 Hz).
+    pub random_centre_hz: f64,
+    /// Damping ratio of the band (> 0): its −3 dB width is about `2 ζ` times the centre
+    /// frequency. Default 0.25 (a broad band, about 230–380 Hz).
+    pub random_damping_ratio: f64,
+    /// Peak acceleration of the gear-mesh tone at the reference speed, m/s² (≥ 0).
+    /// Default 0.3.
+    pub mesh_m_s2: f64,
+    /// Gear-mesh frequency per unit drive speed, Hz per m/s (≥ 0; must be positive if
+    /// `mesh_m_s2` is). Default 12,500: 250 Hz at 2 cm/s.
+    pub mesh_hz_per_m_s: f64,
+}
+
+impl Default for GearedVibration {
+    fn default() -> Self {
+        GearedVibration {
+            reference_speed_m_s: 0.02,
+            random_rms_m_s2: 0.4,
+            random_centre_hz: 300.0,
+            random_damping_ratio: 0.25,
+            mesh_m_s2: 0.3,
+            mesh_hz_per_m_s: 12_500.0,
+        }
+    }
+}
+
+impl GearedVibration {
+    fn validate(&self) -> Result<(), LumpedFingerConfigError> {
+        positive("disturbance.reference_speed_m_s", self.reference_speed_m_s)?;
+        non_negative("disturbance.random_rms_m_s2", self.random_rms_m_s2)?;
+        positive("disturbance.random_centre_hz", self.random_centre_hz)?;
+        positive(
+            "disturbance.random_damping_ratio",
+            self.random_damping_ratio,
+        )?;
+        non_negative("disturbance.mesh_m_s2", self.mesh_m_s2)?;
+        non_negative("disturbance.mesh_hz_per_m_s", self.mesh_hz_per_m_s)?;
+        if self.mesh_m_s2 > 0.0 && self.mesh_hz_per_m_s == 0.0 {
+            return reject(
+                "disturbance.mesh_hz_per_m_s",
+                0.0,
+                "must be positive when there is a gear-mesh tone",
+            );
+        }
+        Ok(())
+    }
+
+    /// Transmission-error displacement amplitude of the gear-mesh tone, m.
+    pub(super) fn mesh_displacement_m(&self) -> f64 {
+        if self.mesh_hz_per_m_s == 0.0 {
+            return 0.0;
+        }
+        let w = std::f64::consts::TAU * self.mesh_hz_per_m_s * self.reference_speed_m_s;
+        self.mesh_m_s2 / (w * w)
+    }
+}
+
+/// Why a [`LumpedFingerConfig`] was rejected.
+#[derive(Clone, Debug, PartialEq, Eq, Error)]
+#[error("lumped finger: `{field}` = {value} {requirement}")]
+pub struct LumpedFingerConfigError {
+    /// The offending field, as a path from the config (`disturbance.mesh_m_s2`).
+    pub field: &'static str,
+    /// Its value as given.
+    pub value: String,
+    /// What it must be.
+    pub requirement: &'static str,
+}
+
+fn reject<T: std::fmt::Debug>(
+    field: &'static str,
+    value: T,
+    requirement: &'static str,
+) -> Result<(), LumpedFingerConfigError> {
+    Err(LumpedFingerConfigError {
+        field,
+        value: format!("{value:?}"),
+        requirement,
+    })
+}
+
+fn positive(field: &'static str, value: f64) -> Result<(), LumpedFingerConfigError> {
+    if !value.is_finite() {
+        reject(field, value, "must be finite")
+    } else if value <= 0.0 {
+        reject(field, value, "must be positive")
+    } else {
+        Ok(())
+    }
+}
+
+fn non_negative(field: &'static str, value: f64) -> Result<(), LumpedFingerConfigError> {
+    if !value.is_finite() {
+        reject(field, value, "must be finite")
+    } else if value < 0.0 {
+        reject(field, value, "must not be negative")
+    } else {
+        Ok(())
+    }
+}
