@@ -2,6 +2,7 @@
 //! Perception (signal → location, force, events) lives in deft-primitives, so a
 //! primitive works on any plant that provides the signal.
 
+pub mod contact_patch;
 pub mod fingertip_ft;
 pub mod low_pass;
 pub mod lumped_finger;

@@ -1,1 +1,603 @@
-//! (being written)
+//! The multi-element stress-rate sensor of §2.2.3: four PVDF strips molded just beneath
+//! the surface of a nibbed silicone skin, each read by a current-to-voltage converter
+//! (eq 2.1: `v = R_f·dq/dt ∝ dσ/dt`), amplified, and low-passed by two poles at 30 Hz.
+//!
+//! # Signal chain, per strip `i`, every physics step
+//!
+//! 1. **Stress under the strip.** The charge on a strip is `q = A·(d₃₃·σₙ + d₃₁·σ∥)`:
+//!    the film (parallel to the surface, its more sensitive in-plane axis along the
+//!    expected slip) responds to the normal stress through its thickness and to the
+//!    in-plane stress along the arc. Both are averaged over the strip's receptive field:
+//!    the strip's width `b` blurred by a Gaussian of spread `s` (stress spreading through
+//!    the skin above the film), `w(u) = [Φ((u + b/2)/s) − Φ((u − b/2)/s)]/b`. The
+//!    contact supplies, from [`ContactPatch`]:
+//!    - `σₙ = p(x)`, the contact pressure;
+//!    - `σ∥ = σ_t(x) + σ_nib`: the in-plane surface stress of the shear traction
+//!      (zero where the skin sticks, largest where it slips: the edges "give way",
+//!      §2.4), plus
+//!    - the nibs' bending stress (the plucking term, below).
+//!
+//!    The strip's equivalent normal stress is `σ_eq = ⟨p⟩ + (d₃₁/d₃₃)·(⟨σ_t⟩ + σ_nib)`.
+//! 2. **Nib plucking.** Each strip sits under three columns of nibs (hexagonal texture,
+//!    0.8 mm pitch) running along the fingertip. A nib whose tip touches the object is
+//!    stuck to it; where the skin micro-slips (Mindlin's annulus, or everywhere in gross
+//!    slip), the local slip `s(x)` drags the tip and bends the nib by `e += Δs`. When the
+//!    bend reaches the nib's release deflection (static-friction excess over the tip's
+//!    contact; drawn per nib and per pluck, Gaussian around the mean) the tip breaks free
+//!    and the nib snaps back straight, `e → 0`; a nib that leaves the contact snaps back
+//!    too. The base bending stress is `σ_b = 3·E·d·e/(2·l²)` (a cylindrical cantilever
+//!    of diameter `d`, length `l`); the strip picks up a net fraction `κ` of it
+//!    ([`NibTexture::film_coupling`]), averaged over the nibs under the strip:
+//!    `σ_nib = κ·(3Ed/2l²)·⟨e⟩`. Its rate is a positive ramp proportional to the
+//!    micro-slip velocity while the nibs load, and negative kicks as they release: a
+//!    causal stick–slip signal that starts wherever micro-slip starts.
+//! 3. **Current to voltage.** `v_raw = G·dσ_eq/dt` with
+//!    `G = d₃₃·(b·L)·R_f·A_v` V per Pa/s (strip area `b·L`, feedback resistor `R_f`, the
+//!    following amplifier's gain `A_v`); `dσ_eq/dt` is the backward difference over the
+//!    step.
+//! 4. **Amplifier noise.** White noise enters with the current-to-voltage converter,
+//!    before the filter, so it is band-limited exactly as the thesis's clean 30 Hz traces
+//!    were. Its per-step variance is scaled so that the filtered output carries
+//!    [`StressRateSensorConfig::noise_rms_v`] RMS at any step length (output variance =
+//!    input density × the filter's noise bandwidth `π/(2√2)·f_c = 1.11·f_c`).
+//! 5. **Two-pole low pass** ([`LowPass2`], 30 Hz), run at the physics step (steps longer
+//!    than `1/(20·f_c)` are split into equal sub-steps at a constant stress rate).
+//! 6. **A/D**: a [`SampledChannel`] at 3 kHz (the rate of the thesis's recordings) with
+//!    optional quantisation.
+//!
+//! # Why whole-finger acceleration is not an input
+//!
+//! The strips sense stress in the skin, and the skin above the film is thin and light:
+//! 0.8 mm of rubber (ρ ≈ 1100 kg/m³) carries an inertial stress `ρ·h·a` of 6 Pa at the
+//! 7 m/s² direction reversal of §2.3.2, against contact stresses of kPa. Differentiated
+//! and filtered, such a step peaks at `G·Δσ·0.46·ω_c` ≈ 0.6 mV with the default gain,
+//! below the amplifier noise; the lumped model of §2.3.1 makes the same approximation
+//! (negligible skin mass). The PVDF is not a proof mass either, so — unlike the skin
+//! accelerometer and the force sensor — the strips see only changes of the contact
+//! stresses, and the model takes nothing but the [`ContactPatch`].
+//!
+//! # Determinism
+//!
+//! Amplifier noise and nib release thresholds come from two [`NoiseSource`]s on streams
+//! `noise_stream` and `noise_stream ^ STICK_SLIP_STREAM_TAG`, reseeded by
+//! [`StressRateSensor::reset`]: one seed gives bit-identical output.
+
+use deft_framework::{N_STRESS_STRIPS, Nanos, SampleRate, SampledChannel, Stamped};
+use thiserror::Error;
+
+use super::contact_patch::ContactPatch;
+use super::low_pass::LowPass2;
+use crate::noise::{NoiseSource, quantise};
+
+/// Nib columns under one strip (the strip is as wide as one nib pitch).
+pub const NIB_COLUMNS: usize = 3;
+/// Most nibs simulated along one column (the fingertip length over the nib pitch is
+/// capped at this).
+pub const MAX_NIB_ROWS: usize = 64;
+/// Quadrature points across one strip's receptive field.
+const FIELD_POINTS: usize = 65;
+/// Highest low-pass corner accepted, Hz (the analog chain sub-steps at 20 per corner
+/// period, so the corner bounds the work per second of simulated time).
+pub const MAX_CORNER_HZ: f64 = 20_000.0;
+/// XOR-ed into `noise_stream` for the nib release thresholds' stream.
+pub const STICK_SLIP_STREAM_TAG: u64 = 1 << 40;
+/// Receptive fields are cut off this many spreads beyond the strip's edges.
+const FIELD_CUTOFF_SPREADS: f64 = 3.0;
+/// Longest step the analog chain takes in one go, in periods of the filter corner.
+const MAX_SUB_STEP_CORNER_PERIODS: f64 = 1.0 / 20.0;
+/// Equivalent noise bandwidth of a two-pole Butterworth low pass, in corner frequencies:
+/// (π/4)/sin(π/4).
+const BUTTERWORTH2_NOISE_BANDWIDTH: f64 = std::f64::consts::PI / (2.0 * std::f64::consts::SQRT_2);
+
+/// Why a stress-rate sensor could not be built.
+#[derive(Clone, Copy, Debug, PartialEq, Error)]
+pub enum StressRateConfigError {
+    /// A parameter that must be positive and finite is not.
+    #[error("stress-rate sensor {name} must be positive and finite, got {value}")]
+    NotPositive {
+        /// The offending field.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// A parameter that must be zero or positive (and finite) is not.
+    #[error("stress-rate sensor {name} must be zero or positive and finite, got {value}")]
+    Negative {
+        /// The offending field.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// A strip position is not finite.
+    #[error("stress-rate strip {strip} centre must be finite, got {value} m")]
+    BadStripCentre {
+        /// Which strip.
+        strip: usize,
+        /// Its position.
+        value: f64,
+    },
+    /// The low-pass corner is above [`MAX_CORNER_HZ`].
+    #[error(
+        "stress-rate low-pass corner {0} Hz is above the {MAX_CORNER_HZ} Hz the model supports"
+    )]
+    CornerTooHigh(f64),
+    /// The sample period is zero.
+    #[error("stress-rate sample period must be positive")]
+    ZeroSamplePeriod,
+}
+
+/// The skin's surface texture: protruding cylindrical nibs with spherical ends (§2.2.3).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NibTexture {
+    /// Nib length, m (0.8 mm).
+    pub length_m: f64,
+    /// Nib diameter, m (0.6 mm).
+    pub diameter_m: f64,
+    /// Centre-to-centre spacing of the hexagonal pattern, m (0.8 mm). Nibs run along the
+    /// fingertip at this pitch; columns lie `pitch·√3/2` apart across the arc.
+    pub pitch_m: f64,
+    /// Young's modulus of the silicone skin and nibs, Pa.
+    pub skin_modulus_pa: f64,
+    /// Net fraction of a nib's base bending stress that the strip beneath picks up. A
+    /// bend puts one side of the base in tension and the other in compression; what
+    /// survives averaging over the film is the asymmetry from the strip edges and the
+    /// rocking of a nib pushed towards its side: a small number.
+    pub film_coupling: f64,
+    /// Mean tip deflection at which a dragged nib breaks free of the object, m (the
+    /// static-friction excess at the tip over the nib's bending stiffness; set by the
+    /// object's roughness, §2.2.3: larger nibs need rougher surfaces).
+    pub release_deflection_m: f64,
+    /// Relative standard deviation of the release deflection from nib to nib and pluck
+    /// to pluck (the stick–slip randomness).
+    pub release_spread: f64,
+}
+
+impl NibTexture {
+    /// Bending stress at a nib's base per metre of tip deflection, Pa/m:
+    /// `3·E·d/(2·l²)` for a cylindrical cantilever.
+    pub fn base_stress_per_deflection_pa_per_m(&self) -> f64 {
+        3.0 * self.skin_modulus_pa * self.diameter_m / (2.0 * self.length_m * self.length_m)
+    }
+
+    /// Distance between nib columns across the arc, m.
+    pub fn column_spacing_m(&self) -> f64 {
+        self.pitch_m * 3f64.sqrt() / 2.0
+    }
+}
+
+impl Default for NibTexture {
+    fn default() -> Self {
+        NibTexture {
+            length_m: 0.8e-3,
+            diameter_m: 0.6e-3,
+            pitch_m: 0.8e-3,
+            skin_modulus_pa: 1.0e6,
+            film_coupling: 0.1,
+            release_deflection_m: 15e-6,
+            release_spread: 0.3,
+        }
+    }
+}
+
+/// Construction and electronics of one multi-element stress-rate sensor.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StressRateSensorConfig {
+    /// Arc position of each strip's centre line on the fingertip surface, m (strip 0 at
+    /// the most negative arc, as in the percepts). Default: four strips at 3.2 mm
+    /// spacing centred on θ = 0 (±1.6, ±4.8 mm).
+    pub strip_centres_m: [f64; N_STRESS_STRIPS],
+    /// Strip width across the arc, m (0.8 mm).
+    pub strip_width_m: f64,
+    /// Active strip length along the fingertip axis, m (the strips run through the
+    /// 45 mm fingertip).
+    pub strip_length_m: f64,
+    /// Spread (standard deviation) of the stress spreading through the skin above the
+    /// film, m: how far beyond its edges a strip feels (about the film's depth).
+    pub receptive_spread_m: f64,
+    /// The skin's nib texture.
+    pub nibs: NibTexture,
+    /// PVDF charge per unit stress through the film's thickness, C/N (33 pC/N).
+    pub d33_c_per_n: f64,
+    /// PVDF charge per unit in-plane stress along the slip direction, C/N (23 pC/N).
+    pub d31_c_per_n: f64,
+    /// Feedback resistor of the current-to-voltage converter, Ω (eq 2.1).
+    pub feedback_resistance_ohm: f64,
+    /// Voltage gain of the amplifier after the converter.
+    pub amplifier_gain: f64,
+    /// −3 dB corner of the two-pole low pass, Hz (30 Hz: optimal for incipient slip; at
+    /// most [`MAX_CORNER_HZ`]; the "unfiltered" traces of Fig 2.11 are a corner far
+    /// above the band of interest).
+    pub low_pass_corner_hz: f64,
+    /// RMS of the amplifier noise at the filter output, V.
+    pub noise_rms_v: f64,
+    /// A/D resolution, V (0: ideal converter).
+    pub adc_resolution_v: f64,
+    /// A/D sample rate and delivery latency.
+    pub rate: SampleRate,
+    /// Noise stream of this sensor's amplifier (one per sensor in a plant; the nib
+    /// thresholds use `noise_stream ^ STICK_SLIP_STREAM_TAG`).
+    pub noise_stream: u64,
+}
+
+impl Default for StressRateSensorConfig {
+    /// The §2.2.3 sensor. Electronics: `R_f` = 10 MΩ and a ×100 amplifier give
+    /// `G = 33 pC/N · 0.8 mm · 45 mm · 10 MΩ · 100 = 1.19 µV per Pa/s`, so that a 2 cm/s
+    /// contact on the foam crosses the thesis's 15 mV contact threshold about 2 ms after
+    /// touching (at 0.04 N) and peaks near 150 mV; 1.5 mV RMS of noise puts that
+    /// threshold at 10 σ. Nibs: E = 1 MPa silicone, 10 % net film coupling, release
+    /// after 15 µm ± 30 % of drag.
+    /// Sampling at 3 kHz as in the thesis's recordings; the analog chain and the A/D add
+    /// no delay beyond the filter's own.
+    fn default() -> Self {
+        StressRateSensorConfig {
+            strip_centres_m: [-4.8e-3, -1.6e-3, 1.6e-3, 4.8e-3],
+            strip_width_m: 0.8e-3,
+            strip_length_m: 0.045,
+            receptive_spread_m: 0.25e-3,
+            nibs: NibTexture::default(),
+            d33_c_per_n: 33e-12,
+            d31_c_per_n: 23e-12,
+            feedback_resistance_ohm: 10e6,
+            amplifier_gain: 100.0,
+            low_pass_corner_hz: 30.0,
+            noise_rms_v: 1.5e-3,
+            adc_resolution_v: 0.0,
+            rate: SampleRate {
+                period_ns: 333_333,
+                latency_ns: 0,
+            },
+            noise_stream: 0x5354_5245_5353,
+        }
+    }
+}
+
+impl StressRateSensorConfig {
+    /// Output volts per Pa/s of normal stress rate under a strip, before the filter:
+    /// `d₃₃ · strip area · R_f · A_v` (eq 2.1).
+    pub fn gain_v_per_pa_per_s(&self) -> f64 {
+        self.d33_c_per_n
+            * self.strip_width_m
+            * self.strip_length_m
+            * self.feedback_resistance_ohm
+            * self.amplifier_gain
+    }
+
+    /// Nibs simulated along each column: the strip length over the nib pitch, at least
+    /// one and at most [`MAX_NIB_ROWS`].
+    pub fn nib_rows(&self) -> usize {
+        ((self.strip_length_m / self.nibs.pitch_m).round() as usize).clamp(1, MAX_NIB_ROWS)
+    }
+
+    /// Checks every parameter.
+    pub fn validate(&self) -> Result<(), StressRateConfigError> {
+        for (strip, &value) in self.strip_centres_m.iter().enumerate() {
+            if !value.is_finite() {
+                return Err(StressRateConfigError::BadStripCentre { strip, value });
+            }
+        }
+        let n = &self.nibs;
+        for (name, value) in [
+            ("strip_width_m", self.strip_width_m),
+            ("strip_length_m", self.strip_length_m),
+            ("nibs.length_m", n.length_m),
+            ("nibs.diameter_m", n.diameter_m),
+            ("nibs.pitch_m", n.pitch_m),
+            ("nibs.skin_modulus_pa", n.skin_modulus_pa),
+            ("nibs.release_deflection_m", n.release_deflection_m),
+            ("d33_c_per_n", self.d33_c_per_n),
+            ("feedback_resistance_ohm", self.feedback_resistance_ohm),
+            ("amplifier_gain", self.amplifier_gain),
+            ("low_pass_corner_hz", self.low_pass_corner_hz),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(StressRateConfigError::NotPositive { name, value });
+            }
+        }
+        for (name, value) in [
+            ("receptive_spread_m", self.receptive_spread_m),
+            ("nibs.film_coupling", n.film_coupling),
+            ("nibs.release_spread", n.release_spread),
+            ("d31_c_per_n", self.d31_c_per_n),
+            ("noise_rms_v", self.noise_rms_v),
+            ("adc_resolution_v", self.adc_resolution_v),
+        ] {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(StressRateConfigError::Negative { name, value });
+            }
+        }
+        if self.low_pass_corner_hz > MAX_CORNER_HZ {
+            return Err(StressRateConfigError::CornerTooHigh(
+                self.low_pass_corner_hz,
+            ));
+        }
+        if self.rate.period_ns == 0 {
+            return Err(StressRateConfigError::ZeroSamplePeriod);
+        }
+        Ok(())
+    }
+
+    /// Receptive-field weight at distance `u` from a strip's centre line, per metre (the
+    /// box of the strip's width blurred by the spread; integrates to 1).
+    pub fn receptive_weight_per_m(&self, u_m: f64) -> f64 {
+        let half = 0.5 * self.strip_width_m;
+        let s = self.receptive_spread_m;
+        let inside = if s > 0.0 {
+            let phi = |z: f64| 0.5 * (1.0 + erf(z / (s * std::f64::consts::SQRT_2)));
+            phi(u_m + half) - phi(u_m - half)
+        } else if u_m.abs() <= half {
+            1.0
+        } else {
+            0.0
+        };
+        inside / self.strip_width_m
+    }
+}
+
+/// The error function, Abramowitz & Stegun 7.1.26 (absolute error below 1.5·10⁻⁷): only
+/// used to lay out receptive-field weights.
+fn erf(x: f64) -> f64 {
+    let t = 1.0 / (1.0 + 0.327_591_1 * x.abs());
+    let poly = t
+        * (0.254_829_592
+            + t * (-0.284_496_736
+                + t * (1.421_413_741 + t * (-1.453_152_027 + t * 1.061_405_429))));
+    let y = 1.0 - poly * (-x * x).exp();
+    if x >= 0.0 { y } else { -y }
+}
+
+/// The nibs under one strip: bend and release deflection of each.
+#[derive(Clone, Copy, Debug)]
+struct StripNibs {
+    /// Tip deflection of each nib, m along +x.
+    deflection_m: [[f64; MAX_NIB_ROWS]; NIB_COLUMNS],
+    /// Deflection at which each nib next breaks free, m.
+    release_m: [[f64; MAX_NIB_ROWS]; NIB_COLUMNS],
+    /// Micro-slip at each column at the previous step, m.
+    previous_slip_m: [f64; NIB_COLUMNS],
+    /// Sum of each column's deflections, m.
+    column_sum_m: [f64; NIB_COLUMNS],
+}
+
+/// One fingertip's four-strip stress-rate sensor.
+#[derive(Clone, Debug)]
+pub struct StressRateSensor {
+    config: StressRateSensorConfig,
+    /// Receptive field: offsets from a strip's centre line and their weights (sum 1).
+    field_offsets_m: [f64; FIELD_POINTS],
+    field_weights: [f64; FIELD_POINTS],
+    /// Nib columns: offsets from a strip's centre line and their weights (sum 1).
+    column_offsets_m: [f64; NIB_COLUMNS],
+    column_weights: [f64; NIB_COLUMNS],
+    nib_rows: usize,
+    /// `κ·3Ed/(2l²)·d₃₁/d₃₃`: equivalent normal stress per metre of mean nib deflection.
+    nib_stress_per_m: f64,
+    /// `d₃₁/d₃₃`.
+    in_plane_ratio: f64,
+    gain_v_per_pa_per_s: f64,
+    nibs: [StripNibs; N_STRESS_STRIPS],
+    previous_stress_pa: [f64; N_STRESS_STRIPS],
+    primed: bool,
+    filters: [LowPass2; N_STRESS_STRIPS],
+    output_v: [f64; N_STRESS_STRIPS],
+    amplifier_noise: NoiseSource,
+    stick_slip: NoiseSource,
+    channel: SampledChannel<[f64; N_STRESS_STRIPS]>,
+}
+
+impl StressRateSensor {
+    /// A sensor at rest, seeded with 0 (call [`StressRateSensor::reset`] with the run's
+    /// seed).
+    pub fn new(config: StressRateSensorConfig) -> Result<Self, StressRateConfigError> {
+        config.validate()?;
+        let reach = 0.5 * config.strip_width_m + FIELD_CUTOFF_SPREADS * config.receptive_spread_m;
+        let mut field_offsets_m = [0.0; FIELD_POINTS];
+        let mut field_weights = [0.0; FIELD_POINTS];
+        let h = 2.0 * reach / FIELD_POINTS as f64;
+        for (j, (u, w)) in field_offsets_m
+            .iter_mut()
+            .zip(field_weights.iter_mut())
+            .enumerate()
+        {
+            *u = -reach + (j as f64 + 0.5) * h;
+            *w = config.receptive_weight_per_m(*u);
+        }
+        normalise(&mut field_weights);
+        let spacing = config.nibs.column_spacing_m();
+        let column_offsets_m = [-spacing, 0.0, spacing];
+        let mut column_weights = column_offsets_m.map(|u| config.receptive_weight_per_m(u));
+        normalise(&mut column_weights);
+        let in_plane_ratio = config.d31_c_per_n / config.d33_c_per_n;
+        let nib_stress_per_m = config.nibs.film_coupling
+            * config.nibs.base_stress_per_deflection_pa_per_m()
+            * in_plane_ratio;
+        // Designed for the sample rate; re-designed for the physics step on first use.
+        let rate_hz = 1e9 / config.rate.period_ns as f64;
+        let filter = LowPass2::new(
+            config.low_pass_corner_hz,
+            rate_hz.max(40.0 * config.low_pass_corner_hz),
+        )
+        .expect("a validated corner is below the Nyquist frequency of 40 corners");
+        let mut sensor = StressRateSensor {
+            config,
+            field_offsets_m,
+            field_weights,
+            column_offsets_m,
+            column_weights,
+            nib_rows: config.nib_rows(),
+            nib_stress_per_m,
+            in_plane_ratio,
+            gain_v_per_pa_per_s: config.gain_v_per_pa_per_s(),
+            nibs: [StripNibs {
+                deflection_m: [[0.0; MAX_NIB_ROWS]; NIB_COLUMNS],
+                release_m: [[0.0; MAX_NIB_ROWS]; NIB_COLUMNS],
+                previous_slip_m: [0.0; NIB_COLUMNS],
+                column_sum_m: [0.0; NIB_COLUMNS],
+            }; N_STRESS_STRIPS],
+            previous_stress_pa: [0.0; N_STRESS_STRIPS],
+            primed: false,
+            filters: [filter; N_STRESS_STRIPS],
+            output_v: [0.0; N_STRESS_STRIPS],
+            amplifier_noise: NoiseSource::new(0, config.noise_stream),
+            stick_slip: NoiseSource::new(0, config.noise_stream ^ STICK_SLIP_STREAM_TAG),
+            channel: SampledChannel::new(config.rate),
+        };
+        sensor.reset(0);
+        Ok(sensor)
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &StressRateSensorConfig {
+        &self.config
+    }
+
+    /// Starts a run seeded with `seed`: filters at rest, nibs straight, samples
+    /// forgotten; the first step after a reset only primes the stress history (a sensor
+    /// switched on under load reads no step).
+    pub fn reset(&mut self, seed: u64) {
+        self.amplifier_noise.reseed(seed);
+        self.stick_slip.reseed(seed);
+        for filter in &mut self.filters {
+            filter.reset();
+        }
+        let nibs = self.config.nibs;
+        for strip in &mut self.nibs {
+            strip.deflection_m = [[0.0; MAX_NIB_ROWS]; NIB_COLUMNS];
+            strip.previous_slip_m = [0.0; NIB_COLUMNS];
+            strip.column_sum_m = [0.0; NIB_COLUMNS];
+            for column in &mut strip.release_m {
+                for release in column.iter_mut() {
+                    *release = draw_release(&mut self.stick_slip, &nibs);
+                }
+            }
+        }
+        self.previous_stress_pa = [0.0; N_STRESS_STRIPS];
+        self.output_v = [0.0; N_STRESS_STRIPS];
+        self.primed = false;
+        self.channel.reset();
+    }
+
+    /// Advances the sensor over a physics step of `dt_s` ending at `now_ns`, in which the
+    /// contact reached the state `patch`, and lets the A/D sample if due.
+    pub fn step(&mut self, now_ns: Nanos, dt_s: f64, patch: &ContactPatch) {
+        if dt_s.is_finite() && dt_s > 0.0 {
+            self.advance_analog(dt_s, patch);
+        }
+        let (output, resolution) = (self.output_v, self.config.adc_resolution_v);
+        self.channel
+            .step(now_ns, || output.map(|v| quantise(v, resolution)));
+    }
+
+    /// The latest delivered sample of the four filtered strip voltages, V: positive while
+    /// the stress under a strip rises (pressing on), negative while it falls (lifting
+    /// off), zero-mean noise while it is steady.
+    pub fn read(&mut self) -> Option<Stamped<[f64; N_STRESS_STRIPS]>> {
+        self.channel.read()
+    }
+
+    /// The filtered strip voltages now (before the A/D), V.
+    pub fn analog_output_v(&self) -> [f64; N_STRESS_STRIPS] {
+        self.output_v
+    }
+
+    fn advance_analog(&mut self, dt_s: f64, patch: &ContactPatch) {
+        let mut stress = [0.0; N_STRESS_STRIPS];
+        for (i, sigma) in stress.iter_mut().enumerate() {
+            *sigma = self.strip_stress_pa(i, patch);
+        }
+        let max_sub_step = MAX_SUB_STEP_CORNER_PERIODS / self.config.low_pass_corner_hz;
+        let sub_steps = (dt_s / max_sub_step).ceil().max(1.0);
+        let h = dt_s / sub_steps;
+        let noise_sigma = self.config.noise_rms_v
+            / (2.0 * h * BUTTERWORTH2_NOISE_BANDWIDTH * self.config.low_pass_corner_hz).sqrt();
+        let strips = stress
+            .iter()
+            .zip(self.previous_stress_pa.iter_mut())
+            .zip(self.filters.iter_mut().zip(self.output_v.iter_mut()));
+        for ((&sigma, previous), (filter, output)) in strips {
+            let rate = if self.primed {
+                (sigma - *previous) / dt_s
+            } else {
+                0.0
+            };
+            *previous = sigma;
+            filter
+                .set_sample_rate(1.0 / h)
+                .expect("sub-steps keep the corner far below Nyquist");
+            for _ in 0..sub_steps as usize {
+                let raw =
+                    self.gain_v_per_pa_per_s * rate + self.amplifier_noise.gaussian(noise_sigma);
+                *output = filter.step(raw);
+            }
+        }
+        self.primed = true;
+    }
+
+    /// Strip `i`'s equivalent normal stress (charge over `d₃₃·area`), Pa, updating the
+    /// nibs under it.
+    fn strip_stress_pa(&mut self, i: usize, patch: &ContactPatch) -> f64 {
+        let centre = self.config.strip_centres_m[i];
+        let mut field = 0.0;
+        if patch.in_contact() {
+            for (u, w) in self.field_offsets_m.iter().zip(&self.field_weights) {
+                let x = centre + u;
+                field += w
+                    * (patch.normal_stress_pa(x)
+                        + self.in_plane_ratio * patch.shear_surface_stress_pa(x));
+            }
+        }
+        let rows = self.nib_rows;
+        let nibs = self.config.nibs;
+        let strip = &mut self.nibs[i];
+        let mut mean_deflection = 0.0;
+        for k in 0..NIB_COLUMNS {
+            let x = centre + self.column_offsets_m[k];
+            let touching = patch.in_contact_at(x);
+            let slipping = patch.in_slip_annulus(x);
+            let slip = patch.microslip_m(x);
+            let slip_step = slip - strip.previous_slip_m[k];
+            strip.previous_slip_m[k] = slip;
+            let deflections = &mut strip.deflection_m[k][..rows];
+            if !touching {
+                // Lifted off the object: the nibs spring back straight.
+                if strip.column_sum_m[k] != 0.0 || deflections.iter().any(|&e| e != 0.0) {
+                    deflections.fill(0.0);
+                }
+                strip.column_sum_m[k] = 0.0;
+            } else if slipping && self.primed {
+                let releases = &mut strip.release_m[k][..rows];
+                let mut sum = 0.0;
+                for (e, release) in deflections.iter_mut().zip(releases.iter_mut()) {
+                    *e += slip_step;
+                    if e.abs() >= *release {
+                        *e = 0.0;
+                        *release = draw_release(&mut self.stick_slip, &nibs);
+                    }
+                    sum += *e;
+                }
+                strip.column_sum_m[k] = sum;
+            }
+            // Stuck nibs keep their bend (and the column its sum).
+            let sum = strip.column_sum_m[k];
+            mean_deflection += self.column_weights[k] * sum / rows as f64;
+        }
+        field + self.nib_stress_per_m * mean_deflection
+    }
+}
+
+/// One release deflection: Gaussian around the mean, kept above a fifth of it.
+fn draw_release(source: &mut NoiseSource, nibs: &NibTexture) -> f64 {
+    let spread = nibs.release_spread * source.gaussian(1.0);
+    nibs.release_deflection_m * (1.0 + spread).max(0.2)
+}
+
+fn normalise<const N: usize>(weights: &mut [f64; N]) {
+    let total: f64 = weights.iter().sum();
+    if total > 0.0 {
+        for w in weights.iter_mut() {
+            *w /= total;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;
