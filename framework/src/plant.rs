@@ -55,9 +55,14 @@ impl PlantSpec {
 /// Where and how an object truly touches a fingertip.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ContactPoint {
-    /// Arc length of the contact centre from the fingertip's θ = 0 line, m (the frame of
-    /// [`crate::TactileFrame`] and [`crate::PlanarWrench`]).
-    pub arc_m: f64,
+    /// Angle θ of the contact centre about the fingertip axis from the θ = 0 line,
+    /// positive towards +y (the frame of [`crate::TactileFrame`] and
+    /// [`crate::PlanarWrench`]), rad. Angles, not arc lengths, because the taxels lie at
+    /// a smaller radius than the contact surface.
+    pub angle_rad: f64,
+    /// Radius of the fingertip's contact surface, m: `angle_rad · surface_radius_m` is
+    /// the contact's distance along the surface, the length the thesis reports errors in.
+    pub surface_radius_m: f64,
     /// Position of the contact centre along the fingertip axis, m.
     pub axial_m: f64,
     /// Tangential (shear) force on the fingertip along increasing θ, N.

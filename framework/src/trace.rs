@@ -214,7 +214,7 @@ impl Trace {
             f.extend(p.stress_rate_v[i].map(Field::Num));
             f.push(Field::Num(p.skin_acceleration_m_s2[i]));
             let contact = t.contact_point[i];
-            f.push(Field::Num(contact.map_or(f64::NAN, |c| c.arc_m)));
+            f.push(Field::Num(contact.map_or(f64::NAN, |c| c.angle_rad * c.surface_radius_m)));
             f.push(Field::Num(
                 contact.map_or(f64::NAN, |c| c.tangential_force_n),
             ));
@@ -232,7 +232,7 @@ enum Field {
 /// seconds, metres, radians, newtons, newton-metres, volts; `cmd_*` in the tool frame,
 /// `true_*` and `object_*` from the simulation's ground truth in the base frame,
 /// `finger*_tip_*` in the fingertip frame, `finger*_sr*` the stress-rate strips,
-/// `true_finger*_arc` the contact centre's arc position on the fingertip.
+/// `true_finger*_arc` the contact centre's distance along the fingertip surface from θ = 0.
 pub const CSV_HEADER: [&str; 54] = [
     "t_s",
     "phase",
