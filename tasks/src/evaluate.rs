@@ -2,11 +2,16 @@
 
 use std::time::Instant;
 
-use deft_framework::{Metrics, Outcome, RunConfig, Runner, Trace, seconds_to_nanos};
+use deft_framework::{EventKind, Metrics, Outcome, RunConfig, Runner, Trace, seconds_to_nanos};
 use serde::Serialize;
 
+use crate::measure::localization::{self, Method, Statistic, Window};
+use crate::measure::signals::{self, Channel};
+use crate::measure::slip;
 use crate::scenario::LoadedScenario;
-use crate::spec::{BandSpec, Expectation, MetricSpec};
+use crate::spec::{
+    BandSpec, ChannelSpec, EventKindSpec, Expectation, MethodSpec, MetricSpec, StatisticSpec,
+};
 
 /// One expectation, judged.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -90,14 +95,14 @@ pub fn run(scenario: &mut LoadedScenario, seed: Option<u64>) -> RunReport {
         .spec
         .expect
         .iter()
-        .map(|e| judge(e, outcome, &metrics))
+        .map(|e| judge(e, outcome, &metrics, &trace))
         .collect();
     let thesis_rows = scenario
         .spec
         .reproduces
         .iter()
         .map(|row| {
-            let measured = metric(&row.metric, &metrics);
+            let measured = metric(&row.metric, &metrics, &trace);
             ThesisRow {
                 figure: row.figure.clone(),
                 scenario: scenario.spec.name.clone(),
@@ -123,7 +128,8 @@ pub fn run(scenario: &mut LoadedScenario, seed: Option<u64>) -> RunReport {
 }
 
 /// The value of a metric (NaN if the run did not produce it).
-pub fn metric(m: &MetricSpec, metrics: &Metrics) -> f64 {
+pub fn metric(m: &MetricSpec, metrics: &Metrics, trace: &Trace) -> f64 {
+    let rows = trace.rows();
     match m {
         MetricSpec::EndTime => metrics.end_time_s,
         MetricSpec::PhaseEntered(name) => metrics.phase_entered_s(name).unwrap_or(f64::NAN),
@@ -133,13 +139,77 @@ pub fn metric(m: &MetricSpec, metrics: &Metrics) -> f64 {
         MetricSpec::FinalGraspForce => metrics.final_grasp_force_n,
         MetricSpec::ObjectLift => metrics.object_lift_m,
         MetricSpec::FinalObjectYaw => metrics.final_object_yaw_deg,
+        MetricSpec::TrueForceAtEvent(e) => signals::true_force_at_event(rows, event_kind(*e)),
+        MetricSpec::PeakTrueForce => signals::contact_peak(rows, Channel::TrueForce),
+        MetricSpec::FreeMotionPeak(w) => {
+            signals::free_motion_peak(rows, channel(w.channel), w.settle)
+        }
+        MetricSpec::FreeMotionRms(w) => {
+            signals::free_motion_rms(rows, channel(w.channel), w.settle)
+        }
+        MetricSpec::RestRms(w) => signals::rest_rms(rows, channel(w.channel), w.until),
+        MetricSpec::ContactPeak(c) => signals::contact_peak(rows, channel(*c)),
+        MetricSpec::SignalToNoise(w) => {
+            signals::signal_to_noise(rows, channel(w.channel), w.settle)
+        }
+        MetricSpec::SaturatedFraction(s) => {
+            signals::saturated_fraction(rows, channel(s.channel), s.level, s.settle)
+        }
+        MetricSpec::SlipLead(s) => {
+            slip::best_lead_s(rows, &trace.phase_names, &s.after_phase, s.threshold)
+        }
+        MetricSpec::StripPeak(s) => {
+            let strips: Vec<usize> = s.strips.iter().map(|&i| usize::from(i)).collect();
+            slip::strip_peak_v(rows, &trace.phase_names, &s.after_phase, &strips)
+        }
+        MetricSpec::LocalizationError(s) => {
+            let method = match s.method {
+                MethodSpec::Centroid => Method::Centroid,
+                MethodSpec::Thresholded => Method::Thresholded,
+                MethodSpec::Peak => Method::Peak,
+                MethodSpec::Ics => Method::Ics,
+            };
+            let statistic = match s.statistic {
+                StatisticSpec::Rms => Statistic::Rms,
+                StatisticSpec::Peak => Statistic::Peak,
+            };
+            let window = Window {
+                after_s: s.after,
+                min_force_n: s.min_force,
+            };
+            localization::error_m(rows, method, statistic, window)
+        }
+        MetricSpec::Ratio(a, b) => metric(a, metrics, trace) / metric(b, metrics, trace),
     }
 }
 
-fn judge(e: &Expectation, outcome: Outcome, m: &Metrics) -> ExpectationResult {
+fn channel(c: ChannelSpec) -> Channel {
+    match c {
+        ChannelSpec::ForceSensor => Channel::ForceSensor,
+        ChannelSpec::Accelerometer => Channel::Accelerometer,
+        ChannelSpec::AccelerometerFiltered(hz) => Channel::AccelerometerFiltered(hz),
+        ChannelSpec::StressRate => Channel::StressRate,
+        ChannelSpec::TrueForce => Channel::TrueForce,
+    }
+}
+
+fn event_kind(e: EventKindSpec) -> EventKind {
+    match e {
+        EventKindSpec::Done => EventKind::Done,
+        EventKindSpec::Contact => EventKind::Contact,
+        EventKindSpec::BreakContact => EventKind::BreakContact,
+        EventKindSpec::Slip => EventKind::Slip,
+        EventKindSpec::ForceAbove => EventKind::ForceAbove,
+        EventKindSpec::After => EventKind::After,
+    }
+}
+
+fn judge(e: &Expectation, outcome: Outcome, m: &Metrics, trace: &Trace) -> ExpectationResult {
     let band = |expectation: String, value: f64, unit: &str, band: BandSpec| ExpectationResult {
         expectation,
-        measured: format!("{value:.4} {unit}").trim_end().to_owned(),
+        measured: format!("{} {unit}", crate::cli::number(value))
+            .trim_end()
+            .to_owned(),
         pass: band.contains(value),
     };
     let outcome_is = |want: &str, pass: bool| ExpectationResult {
@@ -197,7 +267,7 @@ fn judge(e: &Expectation, outcome: Outcome, m: &Metrics) -> ExpectationResult {
         ),
         Expectation::Metric(s) => band(
             format!("{:?} in {}", s.metric, s.band),
-            metric(&s.metric, m),
+            metric(&s.metric, m, trace),
             "",
             s.band,
         ),

@@ -8,6 +8,7 @@ pub mod cli;
 pub mod docs;
 pub mod evaluate;
 pub mod load;
+pub mod measure;
 pub mod plants;
 pub mod registry;
 pub mod scenario;

@@ -26,6 +26,10 @@ pub const KINDS: KindNames<'static> = KindNames::new(&[
     ("Expectation", "expectation"),
     ("MetricSpec", "metric"),
     ("BandSpec", "band"),
+    ("ChannelSpec", "signal"),
+    ("EventKindSpec", "event kind"),
+    ("MethodSpec", "localisation method"),
+    ("StatisticSpec", "statistic"),
 ]);
 
 /// One or more diagnostics: what bad input gets, instead of a panic.

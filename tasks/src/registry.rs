@@ -187,9 +187,126 @@ pub fn metrics() -> Vec<ItemDoc> {
             "FinalObjectYaw",
             "Object yaw at the last tick, degrees.",
         ),
+        positional(
+            "TrueForceAtEvent",
+            "TrueForceAtEvent(event kind)",
+            "The true normal contact force on the tick the event first fired, N (Fig 2.8: \
+             force at detection).",
+        ),
+        positional(
+            "PeakTrueForce",
+            "PeakTrueForce",
+            "Peak true normal contact force, N.",
+        ),
+        ItemDoc {
+            name: "FreeMotionPeak",
+            syntax: Some("FreeMotionPeak(channel: signal, settle: 0.0)"),
+            ..SignalWindowSpec::DOC
+        },
+        ItemDoc {
+            name: "FreeMotionRms",
+            syntax: Some("FreeMotionRms(channel: signal, settle: 0.0)"),
+            doc: "RMS of a signal while nothing is touched: its noise in motion.",
+            ..SignalWindowSpec::DOC
+        },
+        ItemDoc {
+            name: "RestRms",
+            syntax: Some("RestRms(channel: signal, until: 0.05)"),
+            ..RestWindowSpec::DOC
+        },
+        positional(
+            "ContactPeak",
+            "ContactPeak(signal)",
+            "Peak |signal| while in contact.",
+        ),
+        ItemDoc {
+            name: "SignalToNoise",
+            syntax: Some("SignalToNoise(channel: signal, settle: 0.0)"),
+            doc: "Peak |signal| in contact over its RMS in free motion (Fig 2.10-2.11).",
+            ..SignalWindowSpec::DOC
+        },
+        SaturationSpec::DOC,
+        SlipLeadSpec::DOC,
+        StripPeakSpec::DOC,
+        LocalizationSpec::DOC,
+        positional(
+            "Ratio",
+            "Ratio(metric, metric)",
+            "The first metric over the second (orderings such as \"centroid error at least 2× \
+             the thresholded one\").",
+        ),
+    ]
+}
+
+/// Every band a metric can be held to.
+pub fn bands() -> Vec<ItemDoc> {
+    vec![
         positional("Between", "Between(min, max)", "Band: min ≤ value ≤ max."),
         positional("AtMost", "AtMost(max)", "Band: value ≤ max."),
         positional("AtLeast", "AtLeast(min)", "Band: value ≥ min."),
+    ]
+}
+
+/// The recorded signals metrics read.
+pub fn channels() -> Vec<ItemDoc> {
+    vec![
+        positional("ForceSensor", "ForceSensor", "The finger force sensor, N."),
+        positional(
+            "Accelerometer",
+            "Accelerometer",
+            "The skin accelerometer, m/s².",
+        ),
+        positional(
+            "AccelerometerFiltered",
+            "AccelerometerFiltered(corner_hz)",
+            "The skin accelerometer through a 2-pole low pass, Hz.",
+        ),
+        positional(
+            "StressRate",
+            "StressRate",
+            "The largest |output| of the stress-rate strips, V.",
+        ),
+        positional(
+            "TrueForce",
+            "TrueForce",
+            "The true normal contact force, N.",
+        ),
+    ]
+}
+
+/// Event kinds, localisation methods and statistics, as metrics name them.
+pub fn metric_words() -> Vec<ItemDoc> {
+    vec![
+        positional(
+            "Done | Contact | BreakContact | Slip | ForceAbove | After",
+            "event kind",
+            "An event, by kind.",
+        ),
+        positional(
+            "Centroid",
+            "Centroid",
+            "Localisation: pressure centroid of the whole array (eq 3.2).",
+        ),
+        positional(
+            "Thresholded",
+            "Thresholded",
+            "Localisation: centroid of the elements at ≥ 50 % of the maximum.",
+        ),
+        positional(
+            "Peak",
+            "Peak",
+            "Localisation: quadratic peak interpolation (rows averaged across a line).",
+        ),
+        positional(
+            "Ics",
+            "Ics",
+            "Localisation: intrinsic contact sensing from the fingertip force/torque (eq 3.7).",
+        ),
+        positional(
+            "Rms | Peak",
+            "statistic",
+            "Root-mean-square or largest error.",
+        ),
     ]
 }
 
@@ -242,9 +359,24 @@ pub fn sections() -> Vec<Section> {
             items: expectations(),
         },
         Section {
-            title: "Metrics and bands",
+            title: "Metrics",
             intro: "Used by `Metric(...)` expectations and by `Thesis(...)` rows in `reproduces: [...]`.",
             items: metrics(),
+        },
+        Section {
+            title: "Bands",
+            intro: "Where a metric must land.",
+            items: bands(),
+        },
+        Section {
+            title: "Signals",
+            intro: "The recorded signals metrics read (finger 0).",
+            items: channels(),
+        },
+        Section {
+            title: "Event kinds, localisation methods, statistics",
+            intro: "Words metrics take.",
+            items: metric_words(),
         },
     ]
 }
@@ -274,10 +406,21 @@ mod tests {
         assert_eq!(variants::<NodeSpec>(), names(&nodes()));
         assert_eq!(variants::<EventSpec>(), names(&events()));
         assert_eq!(variants::<Expectation>(), names(&expectations()));
-        let metrics = names(&metrics());
-        let (metric_names, band_names) = metrics.split_at(metrics.len() - 3);
-        assert_eq!(variants::<MetricSpec>(), metric_names);
-        assert_eq!(variants::<BandSpec>(), band_names);
+        assert_eq!(variants::<MetricSpec>(), names(&metrics()));
+        assert_eq!(variants::<BandSpec>(), names(&bands()));
+        assert_eq!(variants::<ChannelSpec>(), names(&channels()));
+        let words = metric_words()
+            .iter()
+            .map(|i| i.name)
+            .collect::<Vec<_>>()
+            .join(" | ");
+        let expected: Vec<String> = [
+            variants::<EventKindSpec>(),
+            variants::<MethodSpec>(),
+            variants::<StatisticSpec>(),
+        ]
+        .concat();
+        assert_eq!(words.split(" | ").collect::<Vec<_>>(), expected);
         let plants = names(&plants());
         assert_eq!(variants::<PlantChoice>(), plants[..1]);
         assert_eq!(variants::<ObjectSpec>(), plants[1..]);

@@ -30,6 +30,15 @@ fn ron_type(ty: &str) -> String {
         "MetricSpec" => "metric".into(),
         "BandSpec" => "band".into(),
         "ForceSourceSpec" => "Any | Wrist | AnyFinger | Finger(i)".into(),
+        "FingerChoice" => "Any | Both | Finger(i)".into(),
+        "SignalChoice" => "contact signal".into(),
+        "StripChoice" => "All | Edges | Only([i, ...])".into(),
+        "bool" => "true | false".into(),
+        "u32" | "u16" | "usize" => "whole number".into(),
+        "ChannelSpec" => "signal".into(),
+        "EventKindSpec" => "event kind".into(),
+        "MethodSpec" => "Centroid | Thresholded | Peak | Ics".into(),
+        "StatisticSpec" => "Rms | Peak".into(),
         other => other.into(),
     }
 }
@@ -39,6 +48,8 @@ fn ron_default(default: &str) -> String {
     match default {
         "Vec::new()" => "[]".into(),
         "None" => "None".into(),
+        "String::new()" => "\"\"".into(),
+        "StatisticSpec::Rms" => "Rms".into(),
         "Some(ObjectSpec::Box(BoxSpec::default()))" => "Box() (all defaults)".into(),
         other => other.trim_start_matches("ForceSourceSpec::").into(),
     }

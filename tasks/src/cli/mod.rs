@@ -10,6 +10,8 @@ mod run;
 mod summary;
 mod test;
 
+pub use summary::number;
+
 use std::path::PathBuf;
 use std::process::ExitCode;
 

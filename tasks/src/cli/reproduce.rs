@@ -77,12 +77,12 @@ pub fn reproduce(filter: Option<&str>, json: bool) -> Exit {
         );
         for r in &rows {
             outln!(
-                "{:<10} {:<22} {:<40} {:>12} {:>12.4} {:>16}  {}",
+                "{:<10} {:<22} {:<40} {:>12} {:>12} {:>16}  {}",
                 r.figure,
                 r.scenario,
                 r.quantity,
                 r.thesis,
-                r.measured,
+                super::summary::number(r.measured),
                 r.band,
                 if r.pass { "pass" } else { "FAIL" }
             );

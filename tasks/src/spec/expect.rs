@@ -74,6 +74,161 @@ pub enum MetricSpec {
     ObjectLift,
     /// Object yaw at the last tick, degrees.
     FinalObjectYaw,
+    /// The true normal force when the event first fired, N: `TrueForceAtEvent(Contact)`.
+    TrueForceAtEvent(EventKindSpec),
+    /// Peak true normal contact force, N.
+    PeakTrueForce,
+    /// Peak |signal| while nothing is touched (after `settle`), in the channel's unit.
+    FreeMotionPeak(SignalWindowSpec),
+    /// RMS of the signal while nothing is touched: its noise in motion.
+    FreeMotionRms(SignalWindowSpec),
+    /// RMS of the signal before `until`, with the rig at rest: its own noise.
+    RestRms(RestWindowSpec),
+    /// Peak |signal| while in contact: `ContactPeak(StressRate)`.
+    ContactPeak(ChannelSpec),
+    /// Contact peak over free-motion RMS.
+    SignalToNoise(SignalWindowSpec),
+    /// See [`SaturationSpec`].
+    SaturatedFraction(SaturationSpec),
+    /// See [`SlipLeadSpec`].
+    SlipLead(SlipLeadSpec),
+    /// See [`StripPeakSpec`].
+    StripPeak(StripPeakSpec),
+    /// See [`LocalizationSpec`].
+    LocalizationError(LocalizationSpec),
+    /// One metric over another: `Ratio(SignalToNoise(...), SignalToNoise(...))`.
+    Ratio(Box<MetricSpec>, Box<MetricSpec>),
+}
+
+/// A recorded signal (finger 0).
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+pub enum ChannelSpec {
+    /// The finger force sensor, N.
+    ForceSensor,
+    /// The skin accelerometer, m/s².
+    Accelerometer,
+    /// The skin accelerometer through a 2-pole low pass at this corner, Hz:
+    /// `AccelerometerFiltered(30.0)`.
+    AccelerometerFiltered(f64),
+    /// The largest |output| of the stress-rate strips, V.
+    StressRate,
+    /// The true normal contact force, N.
+    TrueForce,
+}
+
+/// An event, by kind.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+pub enum EventKindSpec {
+    /// A node reported done.
+    Done,
+    /// A contact was detected.
+    Contact,
+    /// A break of contact was detected.
+    BreakContact,
+    /// Incipient slip was detected.
+    Slip,
+    /// A force limit was exceeded.
+    ForceAbove,
+    /// A timeout fired.
+    After,
+}
+
+ron_struct! {
+    /// A signal outside contact: `(channel: ForceSensor, settle: 0.05)`.
+    SignalWindowSpec as "SignalWindow" {
+        /// The signal.
+        channel: ChannelSpec,
+        /// Start-up time left out, s.
+        #[check(non_negative)]
+        settle: f64 = 0.0,
+    }
+}
+
+ron_struct! {
+    /// A signal at rest, before the rig moves.
+    RestWindowSpec as "RestWindow" {
+        /// The signal.
+        channel: ChannelSpec,
+        /// End of the rest window, s.
+        #[check(positive)]
+        until: f64 = 0.05,
+    }
+}
+
+ron_struct! {
+    /// Fraction of free-motion samples at or beyond an A/D range (Fig 2.10b).
+    SaturationSpec as "SaturatedFraction" {
+        /// The signal.
+        channel: ChannelSpec,
+        /// The range, in the channel's unit.
+        #[check(positive)]
+        level: f64,
+        /// Start-up time left out, s.
+        #[check(non_negative)]
+        settle: f64 = 0.0,
+    }
+}
+
+ron_struct! {
+    /// The longest time by which a stress-rate strip first exceeded `threshold` before
+    /// the object slid (moved 0.1 mm), counted from entering `after_phase`, s (Fig 2.15).
+    SlipLeadSpec as "SlipLead" {
+        /// Strip threshold, V.
+        #[check(positive)]
+        threshold: f64,
+        /// The phase whose entry starts the window ("" for the whole run).
+        after_phase: String = String::new(),
+    }
+}
+
+ron_struct! {
+    /// Peak |output| of some stress-rate strips from entering `after_phase`, V (strips out
+    /// of contact stay quiet).
+    StripPeakSpec as "StripPeak" {
+        /// The strips, 0 to 3.
+        strips: Vec<u8>,
+        /// The phase whose entry starts the window ("" for the whole run).
+        after_phase: String = String::new(),
+    }
+}
+
+ron_struct! {
+    /// A localisation method's error against the true contact, along the fingertip
+    /// surface, m (Table 3.1).
+    LocalizationSpec as "LocalizationError" {
+        /// `Centroid`, `Thresholded`, `Peak` or `Ics`.
+        method: MethodSpec,
+        /// `Rms` or `Peak`.
+        statistic: StatisticSpec = StatisticSpec::Rms,
+        /// Time before which errors are left out (initial contact), s.
+        #[check(non_negative)]
+        after: f64 = 0.0,
+        /// Force below which the method gives no estimate, N.
+        #[check(positive)]
+        min_force: f64 = 0.05,
+    }
+}
+
+/// A localisation method.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+pub enum MethodSpec {
+    /// Pressure centroid of the whole array (eq 3.2).
+    Centroid,
+    /// Centroid of the elements at ≥ 50 % of the maximum.
+    Thresholded,
+    /// Quadratic peak interpolation.
+    Peak,
+    /// Intrinsic contact sensing (eq 3.7).
+    Ics,
+}
+
+/// Root-mean-square or largest error.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+pub enum StatisticSpec {
+    /// Root mean square.
+    Rms,
+    /// Largest absolute error.
+    Peak,
 }
 
 /// Where a measured value must land.
@@ -152,8 +307,55 @@ impl Check for Expectation {
 }
 
 impl Check for MetricSpec {
-    fn check(&self, _: &mut Checker) {}
+    fn check(&self, c: &mut Checker) {
+        match self {
+            MetricSpec::FreeMotionPeak(s)
+            | MetricSpec::FreeMotionRms(s)
+            | MetricSpec::SignalToNoise(s) => s.check(c),
+            MetricSpec::RestRms(s) => s.check(c),
+            MetricSpec::ContactPeak(s) => c.index(0, |c| s.check(c)),
+            MetricSpec::SaturatedFraction(s) => s.check(c),
+            MetricSpec::SlipLead(s) => s.check(c),
+            MetricSpec::StripPeak(s) => {
+                s.check(c);
+                c.field("strips", |c| {
+                    for (i, &strip) in s.strips.iter().enumerate() {
+                        if usize::from(strip) >= deft_framework::N_STRESS_STRIPS {
+                            c.index(i, |c| {
+                                c.error(
+                                    format!("there is no strip {strip}: strips are 0 to 3"),
+                                    None,
+                                )
+                            });
+                        }
+                    }
+                });
+            }
+            MetricSpec::LocalizationError(s) => s.check(c),
+            MetricSpec::Ratio(a, b) => {
+                c.index(0, |c| a.check(c));
+                c.index(1, |c| b.check(c));
+            }
+            _ => {}
+        }
+    }
 }
+
+impl Check for ChannelSpec {
+    fn check(&self, c: &mut Checker) {
+        if let ChannelSpec::AccelerometerFiltered(hz) = self {
+            c.index(0, |c| {
+                hz.check(c);
+                positive(hz, c)
+            });
+        }
+    }
+}
+
+macro_rules! check_nothing {
+    ($($t:ty),*) => { $( impl Check for $t { fn check(&self, _: &mut Checker) {} } )* };
+}
+check_nothing!(MethodSpec, StatisticSpec, EventKindSpec);
 
 impl Check for BandSpec {
     fn check(&self, c: &mut Checker) {

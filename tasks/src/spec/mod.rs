@@ -17,7 +17,9 @@ pub use event::{
     StripChoice, TactileSumSpec, TargetSpec, TransitionSpec, WristForceSpec,
 };
 pub use expect::{
-    BandSpec, Expectation, FinalGraspForceSpec, MetricBandSpec, MetricSpec, ThesisRowSpec,
+    BandSpec, ChannelSpec, EventKindSpec, Expectation, FinalGraspForceSpec, LocalizationSpec,
+    MethodSpec, MetricBandSpec, MetricSpec, RestWindowSpec, SaturationSpec, SignalWindowSpec,
+    SlipLeadSpec, StatisticSpec, StripPeakSpec, ThesisRowSpec,
 };
 pub use node::NodeSpec;
 pub use phases::{PhaseSpec, PhasesSpec};
