@@ -214,7 +214,9 @@ impl Trace {
             f.extend(p.stress_rate_v[i].map(Field::Num));
             f.push(Field::Num(p.skin_acceleration_m_s2[i]));
             let contact = t.contact_point[i];
-            f.push(Field::Num(contact.map_or(f64::NAN, |c| c.angle_rad * c.surface_radius_m)));
+            f.push(Field::Num(
+                contact.map_or(f64::NAN, |c| c.angle_rad * c.surface_radius_m),
+            ));
             f.push(Field::Num(
                 contact.map_or(f64::NAN, |c| c.tangential_force_n),
             ));
