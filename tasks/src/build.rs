@@ -68,6 +68,7 @@ impl Builder<'_> {
                 gain: s.gain,
                 tolerance_m: s.tolerance,
                 max_speed_m_s: s.speed,
+                planar: s.planar,
             }),
             NodeSpec::StayOnLine(s) => Box::new(prim::StayOnLine {
                 point_in_base: vec3(s.point),

@@ -1,6 +1,6 @@
 //! `MoveTo`: servo the tool origin to a point in the base frame.
 
-use deft_framework::{AxisSet, Effort, Needs, Node, SensorKind, Status, TickContext};
+use deft_framework::{Axis, AxisSet, Effort, Needs, Node, SensorKind, Status, TickContext};
 use nalgebra::Vector3;
 
 /// Drives the tool origin to `target_in_base` with the proportional law
@@ -20,6 +20,10 @@ pub struct MoveTo {
     pub tolerance_m: f64,
     /// Speed cap, m/s (`None`: none).
     pub max_speed_m_s: Option<f64>,
+    /// Servo only base x and y, for a planar stage (needs only `vx vy`). Meant for a tool
+    /// whose z axis is parallel to base z (a stage, a hand in a plane, a gripper pointing
+    /// down), where base x and y map onto the tool's `vx vy`.
+    pub planar: bool,
 }
 
 impl Node for MoveTo {
@@ -28,22 +32,31 @@ impl Node for MoveTo {
     }
 
     fn needs(&self) -> Needs {
-        Needs::new(AxisSet::TRANSLATION, &[SensorKind::ToolPose])
+        let axes = if self.planar {
+            AxisSet::of(&[Axis::Vx, Axis::Vy])
+        } else {
+            AxisSet::TRANSLATION
+        };
+        Needs::new(axes, &[SensorKind::ToolPose])
     }
 
     fn tick(&mut self, ctx: &TickContext, effort: &mut Effort) -> Status {
         let Some(tool) = super::tool(ctx.percepts) else {
             return Status::Running;
         };
-        let error = self.target_in_base - tool.pose_in_base.translation.vector;
+        let mut error = self.target_in_base - tool.pose_in_base.translation.vector;
+        if self.planar {
+            error.z = 0.0;
+        }
         let mut velocity = error * self.gain;
         if let Some(cap) = self.max_speed_m_s
             && velocity.norm() > cap
         {
             velocity *= cap / velocity.norm();
         }
-        for axis in [Vector3::x(), Vector3::y(), Vector3::z()] {
-            effort.push_row(super::linear_row(&tool, &axis), velocity.dot(&axis));
+        let directions = [Vector3::x(), Vector3::y(), Vector3::z()];
+        for axis in &directions[..if self.planar { 2 } else { 3 }] {
+            effort.push_row(super::linear_row(&tool, axis), velocity.dot(axis));
         }
         Status::done_if(error.norm() <= self.tolerance_m)
     }
@@ -52,7 +65,7 @@ impl Node for MoveTo {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use deft_framework::{Axis, Harness};
+    use deft_framework::Harness;
 
     #[test]
     fn commands_the_base_frame_error_through_the_tool_rotation() {
@@ -61,6 +74,7 @@ mod tests {
             gain: 2.0,
             tolerance_m: 0.001,
             max_speed_m_s: None,
+            planar: false,
         };
         let mut h = Harness::new(node, 10_000_000);
         // Tool yawed by +90°: base +x is tool −y.
@@ -80,6 +94,7 @@ mod tests {
             gain: 10.0,
             tolerance_m: 0.001,
             max_speed_m_s: Some(0.04),
+            planar: false,
         };
         let mut h = Harness::new(node, 10_000_000);
         let s = h
@@ -95,12 +110,35 @@ mod tests {
     }
 
     #[test]
+    fn planar_moves_only_in_x_and_y() {
+        let node = MoveTo {
+            target_in_base: Vector3::new(0.01, 0.0, 0.5),
+            gain: 1.0,
+            tolerance_m: 0.001,
+            max_speed_m_s: None,
+            planar: true,
+        };
+        assert_eq!(node.needs().axes, AxisSet::of(&[Axis::Vx, Axis::Vy]));
+        let mut h = Harness::new(node, 10_000_000);
+        let step = h.tick(&super::super::percepts_at(Vector3::zeros(), 0.0));
+        assert_eq!(step.effort.len(), 2);
+        approx::assert_abs_diff_eq!(step.effort.solve()[Axis::Vx.index()], 0.01, epsilon = 1e-12);
+        // z is not its business: 0.5 m off in z, yet within tolerance in the plane.
+        let there = h.tick(&super::super::percepts_at(
+            Vector3::new(0.0105, 0.0, 0.0),
+            0.0,
+        ));
+        assert_eq!(there.status, Status::Done);
+    }
+
+    #[test]
     fn done_within_tolerance_and_idle_without_pose() {
         let node = MoveTo {
             target_in_base: Vector3::new(0.1, 0.2, 0.3),
             gain: 1.0,
             tolerance_m: 0.001,
             max_speed_m_s: None,
+            planar: false,
         };
         let mut h = Harness::new(node, 10_000_000);
         let none = h.tick(&deft_framework::Percepts::default());

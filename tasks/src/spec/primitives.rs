@@ -19,6 +19,8 @@ ron_struct! {
         /// Speed cap, m/s, or `None` for none.
         #[check(positive_if_set)]
         speed: Option<f64> = None,
+        /// Servo only base x and y (a planar stage: needs only vx vy).
+        planar: bool = false,
     }
 }
 
