@@ -4,6 +4,8 @@
 //!   and a rigid box, for the framework's tests and first examples.
 //! - [`geometry`]: the one place where nalgebra types cross into parry's.
 //! - [`noise`]: seeded sensor noise and quantisation shared by every plant.
+//! - [`rig`]: one instrumented fingertip on a driven two-axis stage against a plate,
+//!   slide, pin or box: the apparatus of the thesis's §2 and §3 sensor experiments.
 //! - [`sensors`]: sensor physics (tactile array, fingertip force/torque, stress rate,
 //!   skin accelerometer and finger force sensor).
 
@@ -12,4 +14,5 @@
 pub mod geometry;
 pub mod integrator;
 pub mod noise;
+pub mod rig;
 pub mod sensors;

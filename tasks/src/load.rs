@@ -30,6 +30,12 @@ pub const KINDS: KindNames<'static> = KindNames::new(&[
     ("EventKindSpec", "event kind"),
     ("MethodSpec", "localisation method"),
     ("StatisticSpec", "statistic"),
+    ("FingertipSpec", "fingertip"),
+    ("DriveSpec", "drive"),
+    ("FixtureSpec", "fixture"),
+    ("PinMotionSpec", "pin motion"),
+    ("BoxRollSpec", "roll program"),
+    ("RollProfileSpec", "roll profile"),
 ]);
 
 /// One or more diagnostics: what bad input gets, instead of a panic.

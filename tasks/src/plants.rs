@@ -5,10 +5,18 @@ use deft_plants::integrator::{BoxConfig, IntegratorConfig, IntegratorPlant};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector2, Vector3};
 
 use crate::check::Checker;
-use crate::spec::{IntegratorSpec, ObjectSpec, PlantChoice};
+use crate::spec::{
+    BoxRollSpec, DriveSpec, FingerRigSpec, FingertipSpec, FixtureSpec, IntegratorSpec, ObjectSpec,
+    PinMotionSpec, PlantChoice, RollProfileSpec,
+};
+use deft_plants::rig::{
+    BoxFixture, BoxRoll, FingerRig, FingerRigConfig, Fingertip, Fixture, PinFixture, PinMotion,
+    PlateFixture, RollProfile, SlideFixture, StageDrive, StressRateTipConfig, TactileTipConfig,
+};
+use deft_plants::sensors::lumped_finger::GearedVibration;
 
 /// Names of the plants a scenario can use.
-pub const PLANT_NAMES: &[&str] = &["Integrator"];
+pub const PLANT_NAMES: &[&str] = &["Integrator", "FingerRig"];
 
 /// Builds the plant of a scenario; configuration errors are reported at the plant.
 pub fn build_plant(choice: &PlantChoice, c: &mut Checker) -> Option<Box<dyn Plant>> {
@@ -24,6 +32,17 @@ pub fn build_plant(choice: &PlantChoice, c: &mut Checker) -> Option<Box<dyn Plan
                 }
             }
         }
+        PlantChoice::FingerRig(spec) => {
+            let rig = finger_rig_config(spec)
+                .and_then(|config| FingerRig::new(config).map_err(|e| e.to_string()));
+            match rig {
+                Ok(rig) => Some(Box::new(rig)),
+                Err(e) => {
+                    c.error(format!("impossible FingerRig: {e}"), None);
+                    None
+                }
+            }
+        }
     }
 }
 
@@ -31,6 +50,9 @@ pub fn build_plant(choice: &PlantChoice, c: &mut Checker) -> Option<Box<dyn Plan
 pub fn default_plant(name: &str) -> Option<Box<dyn Plant>> {
     match name {
         "Integrator" => IntegratorPlant::new(IntegratorConfig::default())
+            .ok()
+            .map(|p| Box::new(p) as Box<dyn Plant>),
+        "FingerRig" => FingerRig::new(FingerRigConfig::default())
             .ok()
             .map(|p| Box::new(p) as Box<dyn Plant>),
         _ => None,
@@ -82,5 +104,97 @@ pub fn integrator_config(s: &IntegratorSpec) -> Result<IntegratorConfig, String>
     config.finger_force_sensor.noise_sigma_n = s.finger_force_noise;
     config.finger_force_sensor.resolution_n = s.finger_force_resolution;
     config.tool_pose_sensor.rate.period_ns = config.control_period_ns;
+    Ok(config)
+}
+
+/// The sensor unit whose calibration error a rig's `calibration_error` draws: a fixed
+/// miscalibration of the sensor, the same in every run whatever the run's seed.
+const FORCE_TORQUE_UNIT_SEED: u64 = 1;
+
+/// Maps the rig's RON spec onto its configuration.
+pub fn finger_rig_config(s: &FingerRigSpec) -> Result<FingerRigConfig, String> {
+    let mut config = FingerRigConfig {
+        physics_step_ns: seconds_to_nanos(s.physics_step)
+            .filter(|&n| n > 0)
+            .ok_or("physics_step rounds to 0 ns")?,
+        control_period_ns: period(s.control_rate_hz, "control_rate_hz")?,
+        ..FingerRigConfig::default()
+    };
+    config.stage.initial_position_m = [s.start.0, s.start.1];
+    config.stage.max_speed_m_s = s.max_speed;
+    config.stage.max_acceleration_m_s2 = s.max_acceleration;
+    config.stage.position_rate.period_ns = config.control_period_ns;
+    config.stage.drive = match s.drive {
+        DriveSpec::Smooth => StageDrive::Smooth,
+        DriveSpec::Geared => StageDrive::Geared(GearedVibration::default()),
+    };
+    config.fingertip = match s.fingertip {
+        FingertipSpec::StressRateTip => {
+            let mut tip = StressRateTipConfig::default();
+            tip.stress_rate.low_pass_corner_hz = s.stress_rate_corner_hz;
+            Fingertip::StressRateTip(tip)
+        }
+        FingertipSpec::TactileTip => {
+            let mut tip = TactileTipConfig::default();
+            if s.calibration_error > 0.0 {
+                tip.force_torque = tip.force_torque.with_random_calibration_error(
+                    s.calibration_error,
+                    FORCE_TORQUE_UNIT_SEED,
+                    tip.unit_id,
+                );
+            }
+            Fingertip::TactileTip(tip)
+        }
+    };
+    config.fixture = match &s.fixture {
+        FixtureSpec::Free => Fixture::None,
+        FixtureSpec::Plate(p) => Fixture::Plate(PlateFixture {
+            surface_x_m: p.surface,
+            contact_angle_rad: p.contact_angle_deg.to_radians(),
+        }),
+        FixtureSpec::Slide(p) => Fixture::Slide(SlideFixture {
+            surface_x_m: p.surface,
+            shear_load_n: p.shear_load,
+            friction_coefficient: p.friction,
+            kinetic_ratio: p.kinetic_ratio,
+            mass_kg: p.mass,
+            contact_angle_rad: p.contact_angle_deg.to_radians(),
+            release_s: p.release,
+        }),
+        FixtureSpec::Pin(p) => Fixture::Pin(PinFixture {
+            contact_angle_rad: p.contact_angle_deg.to_radians(),
+            grasp_force_n: p.grasp_force,
+            force_ramp_s: p.force_ramp,
+            impact_overshoot_n: p.impact_overshoot,
+            tip_radius_m: p.tip_radius,
+            mass_kg: p.mass,
+            motion: match &p.motion {
+                PinMotionSpec::Hold => PinMotion::Hold,
+                PinMotionSpec::Rotate(r) => PinMotion::Rotate {
+                    amplitude_rad: r.amplitude_deg.to_radians(),
+                    period_s: r.period,
+                },
+            },
+            ..PinFixture::default()
+        }),
+        FixtureSpec::HeldBox(p) => Fixture::Box(BoxFixture {
+            grasp_force_n: p.grasp_force,
+            force_ramp_s: p.force_ramp,
+            impact_overshoot_n: p.impact_overshoot,
+            mass_kg: p.mass,
+            roll: match &p.roll {
+                BoxRollSpec::Hold => BoxRoll::Hold,
+                BoxRollSpec::Roll(r) => BoxRoll::Roll {
+                    amplitude_rad: r.amplitude_deg.to_radians(),
+                    period_s: r.period,
+                    profile: match r.profile {
+                        RollProfileSpec::Triangle => RollProfile::Triangle,
+                        RollProfileSpec::Trapezoid => RollProfile::Trapezoid,
+                    },
+                },
+            },
+            ..BoxFixture::default()
+        }),
+    };
     Ok(config)
 }

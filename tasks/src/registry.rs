@@ -98,9 +98,27 @@ pub fn targets() -> Vec<ItemDoc> {
     ]
 }
 
-/// Every plant and object a scenario can use.
+/// Every plant a scenario can use.
 pub fn plants() -> Vec<ItemDoc> {
-    vec![IntegratorSpec::DOC, BoxSpec::DOC]
+    vec![IntegratorSpec::DOC, FingerRigSpec::DOC]
+}
+
+/// The objects of the integrator plant's world.
+pub fn objects() -> Vec<ItemDoc> {
+    vec![BoxSpec::DOC]
+}
+
+/// What the finger rig's fingertip can meet, and the fixtures' motion programs.
+pub fn fixtures() -> Vec<ItemDoc> {
+    vec![
+        positional("Free", "Free", "Nothing to touch: free motion."),
+        PlateSpec::DOC,
+        SlideSpec::DOC,
+        PinSpec::DOC,
+        HeldBoxSpec::DOC,
+        RotateSpec::DOC,
+        RollSpec::DOC,
+    ]
 }
 
 /// Every expectation a scenario can check.
@@ -350,8 +368,13 @@ pub fn sections() -> Vec<Section> {
         },
         Section {
             title: "Plants",
-            intro: "A scenario's `plant:`, and the objects in its world.",
+            intro: "A scenario's `plant:`.",
             items: plants(),
+        },
+        Section {
+            title: "Objects and fixtures",
+            intro: "The integrator plant's `object:`; the finger rig's `fixture:` and its motion programs.",
+            items: [objects(), fixtures()].concat(),
         },
         Section {
             title: "Expectations",
@@ -421,9 +444,9 @@ mod tests {
         ]
         .concat();
         assert_eq!(words.split(" | ").collect::<Vec<_>>(), expected);
-        let plants = names(&plants());
-        assert_eq!(variants::<PlantChoice>(), plants[..1]);
-        assert_eq!(variants::<ObjectSpec>(), plants[1..]);
-        assert_eq!(crate::plants::PLANT_NAMES, &plants[..1]);
+        assert_eq!(variants::<PlantChoice>(), names(&plants()));
+        assert_eq!(variants::<ObjectSpec>(), names(&objects()));
+        assert_eq!(variants::<FixtureSpec>(), names(&fixtures())[..5]);
+        assert_eq!(crate::plants::PLANT_NAMES, names(&plants()));
     }
 }

@@ -39,6 +39,12 @@ fn ron_type(ty: &str) -> String {
         "EventKindSpec" => "event kind".into(),
         "MethodSpec" => "Centroid | Thresholded | Peak | Ics".into(),
         "StatisticSpec" => "Rms | Peak".into(),
+        "FingertipSpec" => "StressRateTip | TactileTip".into(),
+        "DriveSpec" => "Smooth | Geared".into(),
+        "FixtureSpec" => "fixture".into(),
+        "PinMotionSpec" => "Hold | Rotate(...)".into(),
+        "BoxRollSpec" => "Hold | Roll(...)".into(),
+        "RollProfileSpec" => "Triangle | Trapezoid".into(),
         other => other.into(),
     }
 }
@@ -50,6 +56,11 @@ fn ron_default(default: &str) -> String {
         "None" => "None".into(),
         "String::new()" => "\"\"".into(),
         "StatisticSpec::Rms" => "Rms".into(),
+        "FingertipSpec::StressRateTip" => "StressRateTip".into(),
+        "DriveSpec::Smooth" => "Smooth".into(),
+        "FixtureSpec::Free" => "Free".into(),
+        "PinMotionSpec::Hold" | "BoxRollSpec::Hold" => "Hold".into(),
+        "RollProfileSpec::Triangle" => "Triangle".into(),
         "Some(ObjectSpec::Box(BoxSpec::default()))" => "Box() (all defaults)".into(),
         other => other.trim_start_matches("ForceSourceSpec::").into(),
     }

@@ -87,17 +87,30 @@ fn rms(values: impl Iterator<Item = f64>) -> f64 {
     }
 }
 
-/// Whether a row is free motion: after the first `settle_s` (start-up) and not in
-/// contact.
-fn is_free(row: &TraceRow, settle_s: f64) -> bool {
-    super::time_s(row) >= settle_s && !in_contact(row)
+/// Which rows are free motion: not in contact, after the first `settle_s` of the run and
+/// at least `settle_s` after any contact ended (a sensor's own response to the contact,
+/// such as a filter ringing after release, is not free-motion behaviour).
+fn free_rows(rows: &[TraceRow], settle_s: f64) -> Vec<bool> {
+    let mut last_contact_s = f64::NEG_INFINITY;
+    rows.iter()
+        .map(|r| {
+            let t = super::time_s(r);
+            if in_contact(r) {
+                last_contact_s = t;
+                return false;
+            }
+            t >= settle_s && t - last_contact_s >= settle_s
+        })
+        .collect()
 }
 
 /// The channel's samples on the free-motion rows.
 fn free_samples(rows: &[TraceRow], channel: Channel, settle_s: f64) -> impl Iterator<Item = f64> {
-    let s = samples(rows, channel);
-    let free: Vec<bool> = rows.iter().map(|r| is_free(r, settle_s)).collect();
-    s.into_iter().zip(free).filter(|(_, f)| *f).map(|(v, _)| v)
+    samples(rows, channel)
+        .into_iter()
+        .zip(free_rows(rows, settle_s))
+        .filter(|(_, free)| *free)
+        .map(|(v, _)| v)
 }
 
 /// Peak |signal| in free motion (what the sensor reports with nothing touched).

@@ -8,6 +8,7 @@ mod node;
 mod phases;
 mod plant;
 mod primitives;
+mod rig;
 mod scenario;
 mod task;
 
@@ -27,6 +28,10 @@ pub use plant::{BoxSpec, IntegratorSpec, ObjectSpec, PlantChoice};
 pub use primitives::{
     IncreaseGraspForceSpec, MakeContactSpec, MakeTwoFingerContactSpec, MoveToSpec, StayOnLineSpec,
     TurnToSpec,
+};
+pub use rig::{
+    BoxRollSpec, DriveSpec, FingerRigSpec, FingertipSpec, FixtureSpec, HeldBoxSpec, PinMotionSpec,
+    PinSpec, PlateSpec, RollProfileSpec, RollSpec, RotateSpec, SlideSpec,
 };
 pub use scenario::{ScenarioSpec, TaskSource};
 pub use task::TaskSpec;

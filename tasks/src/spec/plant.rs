@@ -10,12 +10,15 @@ use crate::ron_struct;
 pub enum PlantChoice {
     /// See [`IntegratorSpec`].
     Integrator(IntegratorSpec),
+    /// See [`FingerRigSpec`](super::FingerRigSpec).
+    FingerRig(super::FingerRigSpec),
 }
 
 impl Check for PlantChoice {
     fn check(&self, c: &mut Checker) {
         match self {
             PlantChoice::Integrator(s) => s.check(c),
+            PlantChoice::FingerRig(s) => s.check(c),
         }
     }
 }
