@@ -66,13 +66,15 @@ pub struct RunReport {
 }
 
 impl RunReport {
-    /// Whether every expectation held (with none, whether the task succeeded).
+    /// Whether every expectation held (with none, whether the task succeeded) and every
+    /// thesis row landed in its band.
     pub fn passed(&self) -> bool {
-        if self.expectations.is_empty() {
+        let expected = if self.expectations.is_empty() {
             self.outcome == Outcome::Succeeded
         } else {
             self.expectations.iter().all(|e| e.pass)
-        }
+        };
+        expected && self.thesis_rows.iter().all(|r| r.pass)
     }
 }
 

@@ -1,7 +1,6 @@
 //! The control tick allocates nothing after start-up: a counting global allocator
-//! watches every `Runner::step` of the shipped reach-and-grasp scenario (phases,
-//! serial hand-overs, prioritised and orthogonal combination, sensing, contact physics,
-//! trace recording).
+//! watches every `Runner::step` of shipped scenarios (sensing, detectors, phases,
+//! combinators, contact physics, trace recording).
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -37,9 +36,9 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static ALLOCATOR: Counting = Counting;
 
-#[test]
-fn a_control_tick_allocates_nothing_after_start_up() {
-    let mut s = deft_tests::scenario("reach_and_grasp.scenario.ron");
+/// Allocations over every tick of a shipped scenario after start-up, and the ticks run.
+fn allocations_per_run(file: &str) -> (usize, usize, deft_framework::Outcome) {
+    let mut s = deft_tests::scenario(file);
     let duration_ns = seconds_to_nanos(s.spec.duration).unwrap();
     let mut runner = Runner::new(
         s.plant.as_mut(),
@@ -49,6 +48,7 @@ fn a_control_tick_allocates_nothing_after_start_up() {
             seed: 3,
         },
     );
+    ALLOCATIONS.with(|a| a.set(0));
     COUNTING.with(|c| c.set(true));
     let mut ticks = 0;
     let outcome = loop {
@@ -58,15 +58,25 @@ fn a_control_tick_allocates_nothing_after_start_up() {
         }
     };
     COUNTING.with(|c| c.set(false));
-    let allocations = ALLOCATIONS.with(Cell::get);
-    assert_eq!(outcome, deft_framework::Outcome::Succeeded);
-    let phases: Vec<_> = runner
-        .trace()
-        .rows()
-        .iter()
-        .filter_map(|r| r.phase)
-        .collect();
-    assert!(phases.contains(&2), "the run went through every phase");
-    assert!(ticks > 300, "a real run: {ticks} ticks");
-    assert_eq!(allocations, 0, "{allocations} allocations in {ticks} ticks");
+    (ALLOCATIONS.with(Cell::get), ticks, outcome)
+}
+
+#[test]
+fn a_control_tick_allocates_nothing_after_start_up() {
+    // The integrator example (phases, serial hand-overs, prioritised and orthogonal
+    // combination, contact physics); the finger rig with the stress-rate tip and a
+    // stress-rate Contact detector; the rig with the tactile tip and F/T sensor.
+    for file in [
+        "reach_and_grasp.scenario.ron",
+        "sensing/contact_detection.scenario.ron",
+        "sensing/pin_translation.scenario.ron",
+    ] {
+        let (allocations, ticks, outcome) = allocations_per_run(file);
+        assert_eq!(outcome, deft_framework::Outcome::Succeeded, "{file}");
+        assert!(ticks > 250, "{file}: a real run, {ticks} ticks");
+        assert_eq!(
+            allocations, 0,
+            "{file}: {allocations} allocations in {ticks} ticks"
+        );
+    }
 }

@@ -24,6 +24,46 @@ fn matches(row: &ThesisRow, filter: Option<&str>) -> bool {
     })
 }
 
+/// The rows as a text table, columns as wide as their contents.
+fn table(rows: &[ThesisRow]) -> String {
+    let cells: Vec<[String; 7]> = rows
+        .iter()
+        .map(|r| {
+            [
+                r.figure.clone(),
+                r.scenario.clone(),
+                r.quantity.clone(),
+                r.thesis.clone(),
+                super::number(r.measured),
+                r.band.clone(),
+                if r.pass { "pass" } else { "FAIL" }.to_owned(),
+            ]
+        })
+        .collect();
+    let header = [
+        "figure", "scenario", "quantity", "thesis", "deft", "band", "result",
+    ]
+    .map(str::to_owned);
+    let mut widths = header.clone().map(|h| h.chars().count());
+    for row in &cells {
+        for (w, c) in widths.iter_mut().zip(row) {
+            *w = (*w).max(c.chars().count());
+        }
+    }
+    let line = |row: &[String; 7]| {
+        let padded: Vec<String> = row
+            .iter()
+            .zip(widths)
+            .map(|(c, w)| format!("{c}{}", " ".repeat(w - c.chars().count())))
+            .collect();
+        padded.join("  ").trim_end().to_owned()
+    };
+    std::iter::once(line(&header))
+        .chain(cells.iter().map(line))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
 /// Runs the shipped scenarios that reproduce thesis results and prints their rows.
 pub fn reproduce(filter: Option<&str>, json: bool) -> Exit {
     let library = library();
@@ -66,27 +106,7 @@ pub fn reproduce(filter: Option<&str>, json: bool) -> Exit {
             }
         }
     } else {
-        outln!(
-            "{:<10} {:<22} {:<40} {:>12} {:>12} {:>16}  result",
-            "figure",
-            "scenario",
-            "quantity",
-            "thesis",
-            "deft",
-            "band"
-        );
-        for r in &rows {
-            outln!(
-                "{:<10} {:<22} {:<40} {:>12} {:>12} {:>16}  {}",
-                r.figure,
-                r.scenario,
-                r.quantity,
-                r.thesis,
-                super::summary::number(r.measured),
-                r.band,
-                if r.pass { "pass" } else { "FAIL" }
-            );
-        }
+        outln!("{}", table(&rows));
     }
     if bad_input {
         Exit::BadInput

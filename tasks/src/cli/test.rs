@@ -47,6 +47,15 @@ pub fn test(paths: &[PathBuf]) -> Exit {
                         e.measured
                     );
                 }
+                for r in report.thesis_rows.iter().filter(|r| !r.pass) {
+                    outln!(
+                        "        {} {}: measured {}, band {}",
+                        r.figure,
+                        r.quantity,
+                        super::number(r.measured),
+                        r.band
+                    );
+                }
             }
         }
     }
