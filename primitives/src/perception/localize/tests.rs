@@ -364,6 +364,7 @@ fn localizer_config_dispatches_and_keeps_the_stamp() {
 /// shape of check a sensor-space primitive makes on φ (eq 4.6).
 struct CentredContact {
     band_m: f64,
+    localizer: Localizer,
 }
 
 impl Detector for CentredContact {
@@ -371,35 +372,46 @@ impl Detector for CentredContact {
         EventKind::Contact
     }
     fn detect(&mut self, ctx: &TickContext, _: Status) -> bool {
-        Localizer::default()
+        self.localizer
             .locate_finger(&ctx.percepts.fingers[0], DEFAULT_MIN_TOTAL_FORCE_N)
             .is_some_and(|c| c.value.arc_m.abs() < self.band_m)
     }
 }
 
 #[test]
-fn through_the_harness_a_rolling_contact_is_tracked() {
+fn through_the_harness_every_localiser_tracks_a_rolling_contact() {
     // The contact rolls from −4 mm to +4 mm in 1 mm steps at 30 Hz, with no frame on
-    // the first tick and a light touch on the second.
-    let mut detector = CentredContact { band_m: 1.5 * MM };
-    let fired = run_detector(&mut detector, 33_333_333, 11, |now, percepts| {
-        let k = (now / 33_333_333) as usize;
-        percepts.fingers[0].tactile = match k {
-            0 => None,
-            1 => Some(frame_from(bell(0.0, 0.0, 500.0))),
-            _ => Some(point_load((k as f64 - 6.0) * MM, 0.5 * MM)),
-        }
-        .map(|value| Stamped {
-            value,
-            sampled_ns: now,
-            fresh: true,
+    // the first tick and a light touch (below the force threshold) on the second.
+    for localizer in [
+        Localizer::Centroid,
+        Localizer::default(),
+        Localizer::QuadraticPeak {
+            shape: PeakShape::Auto,
+        },
+    ] {
+        let mut detector = CentredContact {
+            band_m: 1.5 * MM,
+            localizer,
+        };
+        let fired = run_detector(&mut detector, 33_333_333, 11, |now, percepts| {
+            let k = (now / 33_333_333) as usize;
+            percepts.fingers[0].tactile = match k {
+                0 => None,
+                1 => Some(frame_from(bell(0.0, 0.0, 500.0))),
+                _ => Some(point_load((k as f64 - 6.0) * MM, 0.5 * MM)),
+            }
+            .map(|value| Stamped {
+                value,
+                sampled_ns: now,
+                fresh: true,
+            });
+            Status::Running
         });
-        Status::Running
-    });
-    let expected = [
-        false, false, false, false, false, true, true, true, false, false, false,
-    ];
-    assert_eq!(fired, expected);
+        let expected = [
+            false, false, false, false, false, true, true, true, false, false, false,
+        ];
+        assert_eq!(fired, expected, "{localizer:?}");
+    }
 }
 
 #[test]
