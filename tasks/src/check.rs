@@ -199,6 +199,19 @@ pub fn nonzero_vector(v: &(f64, f64, f64), c: &mut Checker) {
     }
 }
 
+/// `#[check(magnitude_at_most(limit))]`: the number must lie in [−limit, limit].
+pub fn magnitude_at_most(limit: f64) -> impl Fn(&f64, &mut Checker) {
+    move |x, c| {
+        if x.is_finite() && x.abs() > limit {
+            let name = c.field_name();
+            c.error(
+                format!("`{name}` must lie between -{limit} and {limit}, got {x}"),
+                None,
+            );
+        }
+    }
+}
+
 /// `#[check(at_most(limit))]`: the number must be ≤ `limit`.
 pub fn at_most(limit: f64) -> impl Fn(&f64, &mut Checker) {
     move |x, c| {

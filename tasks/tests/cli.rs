@@ -514,3 +514,48 @@ fn reproduce_json_has_exactly_the_documented_keys() {
     let none = deft(&["reproduce", "Fig 99"]);
     assert_eq!(none.code, 2);
 }
+
+#[test]
+fn finger_rig_fields_are_checked_where_they_are_written() {
+    let dir = scratch("rig");
+    let library = Path::new(env!("CARGO_MANIFEST_DIR")).join("library/sensing");
+    std::fs::copy(library.join("hold.task.ron"), dir.join("hold.task.ron")).unwrap();
+    let original = std::fs::read_to_string(library.join("pin_rotation.scenario.ron")).unwrap();
+    for (from, to, message) in [
+        (
+            "contact_angle_deg: -12.9",
+            "contact_angle_deg: -120.0",
+            "`contact_angle_deg` must lie between -80 and 80, got -120",
+        ),
+        (
+            "fingertip: TactileTip",
+            "fingertip: TactileTop",
+            "unknown fingertip `TactileTop`",
+        ),
+        (
+            "grasp_force: 3.0",
+            "grasp_force: -3.0",
+            "`grasp_force` must not be negative, got -3",
+        ),
+        (
+            "method: Centroid, after",
+            "method: Centriod, after",
+            "unknown localisation method `Centriod`",
+        ),
+    ] {
+        assert!(original.contains(from), "{from}");
+        let text = original.replacen(from, to, 1);
+        let path = dir.join("s.scenario.ron");
+        std::fs::write(&path, &text).unwrap();
+        let out = deft(&["check", path.to_str().unwrap()]);
+        assert_eq!(out.code, 2, "{to}: {}", out.stderr);
+        assert!(out.stderr.contains(message), "{to}: {}", out.stderr);
+        let value = to.split_once(": ").unwrap().1;
+        let offset = text.find(to).unwrap() + to.find(value).unwrap();
+        assert!(
+            out.stderr.contains(&location_at(&path, &text, offset)),
+            "{to}: {}",
+            out.stderr
+        );
+    }
+}

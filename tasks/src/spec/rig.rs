@@ -2,7 +2,7 @@
 
 use serde::Deserialize;
 
-use crate::check::{Check, Checker, at_most, non_negative, positive};
+use crate::check::{Check, Checker, magnitude_at_most, non_negative, positive};
 use crate::ron_struct;
 
 ron_struct! {
@@ -86,7 +86,7 @@ ron_struct! {
         /// Stage x at which the fingertip touches the plate, m.
         surface: f64 = 0.002,
         /// Where on the fingertip it touches: angle from θ = 0, degrees.
-        #[check(at_most(80.0))]
+        #[check(magnitude_at_most(80.0))]
         contact_angle_deg: f64 = 0.0,
     }
 }
@@ -111,7 +111,7 @@ ron_struct! {
         mass: f64 = 0.1,
         /// Where on the fingertip the slide touches: angle from θ = 0, degrees (20.2°:
         /// the contact covers the two strips on the +θ side only, as in Fig 2.15).
-        #[check(at_most(80.0))]
+        #[check(magnitude_at_most(80.0))]
         contact_angle_deg: f64 = 20.17,
         /// When the latch lets the slide go, s.
         #[check(non_negative)]
@@ -125,7 +125,7 @@ ron_struct! {
     PinSpec as "Pin" {
         /// Where on the fingertip the pin touches: angle from θ = 0, degrees (−10.9°
         /// is the thesis's 3 mm off centre).
-        #[check(at_most(80.0))]
+        #[check(magnitude_at_most(80.0))]
         contact_angle_deg: f64 = 0.0,
         /// Grasp force, N.
         #[check(non_negative)]
@@ -161,7 +161,7 @@ ron_struct! {
     /// The pin rotated about its centre: its force direction follows a triangle wave.
     RotateSpec as "Rotate" {
         /// Amplitude, degrees.
-        #[check(at_most(80.0))]
+        #[check(magnitude_at_most(80.0))]
         amplitude_deg: f64 = 20.0,
         /// Period, s.
         #[check(positive)]
@@ -204,7 +204,7 @@ ron_struct! {
     /// `Trapezoid` (box translation, the fingers rolling mostly on one leg, Fig 3.13).
     RollSpec as "Roll" {
         /// Amplitude, degrees.
-        #[check(at_most(80.0))]
+        #[check(magnitude_at_most(80.0))]
         amplitude_deg: f64 = 20.0,
         /// Period, s.
         #[check(positive)]
