@@ -5,9 +5,8 @@
 use nalgebra::Vector3;
 use thiserror::Error;
 
-use deft_framework::SampleRate;
-
 use super::config::{BoxConfig, IntegratorConfig};
+use crate::config_check::{InvalidField, finite, non_negative, positive, rate, reject};
 
 /// Why an [`IntegratorConfig`] was rejected.
 #[derive(Clone, Debug, PartialEq, Eq, Error)]
@@ -21,62 +20,21 @@ pub struct IntegratorConfigError {
     pub requirement: &'static str,
 }
 
-/// Shorthand for a failed check.
-fn reject<T: std::fmt::Debug>(
-    field: &'static str,
-    value: T,
-    requirement: &'static str,
-) -> Result<(), IntegratorConfigError> {
-    Err(IntegratorConfigError {
-        field,
-        value: format!("{value:?}"),
-        requirement,
-    })
-}
-
-fn finite_min(
-    field: &'static str,
-    value: f64,
-    min: f64,
-    strict: bool,
-) -> Result<(), IntegratorConfigError> {
-    match (value.is_finite(), strict) {
-        (false, _) => reject(field, value, "must be finite"),
-        (true, true) if value <= min => reject(field, value, "must be positive"),
-        (true, false) if value < min => reject(field, value, "must not be negative"),
-        _ => Ok(()),
+impl From<InvalidField> for IntegratorConfigError {
+    fn from(e: InvalidField) -> Self {
+        IntegratorConfigError {
+            field: e.field,
+            value: e.value,
+            requirement: e.requirement,
+        }
     }
 }
 
-fn positive(field: &'static str, value: f64) -> Result<(), IntegratorConfigError> {
-    finite_min(field, value, 0.0, true)
-}
-
-fn non_negative(field: &'static str, value: f64) -> Result<(), IntegratorConfigError> {
-    finite_min(field, value, 0.0, false)
-}
-
-fn finite(field: &'static str, value: f64) -> Result<(), IntegratorConfigError> {
-    if value.is_finite() {
-        Ok(())
-    } else {
-        reject(field, value, "must be finite")
-    }
-}
-
-fn positive_size(field: &'static str, size: &Vector3<f64>) -> Result<(), IntegratorConfigError> {
+fn positive_size(field: &'static str, size: &Vector3<f64>) -> Result<(), InvalidField> {
     if size.iter().all(|s| s.is_finite() && *s > 0.0) {
         Ok(())
     } else {
         reject(field, size.as_slice(), "must have finite, positive edges")
-    }
-}
-
-fn rate(field: &'static str, rate: SampleRate) -> Result<(), IntegratorConfigError> {
-    if rate.period_ns == 0 {
-        reject(field, rate, "must have a positive period_ns")
-    } else {
-        Ok(())
     }
 }
 
@@ -85,48 +43,48 @@ impl IntegratorConfig {
     /// than the largest opening is accepted: it simply cannot be grasped.
     pub fn validate(&self) -> Result<(), IntegratorConfigError> {
         if self.physics_step_ns == 0 {
-            return reject("physics_step_ns", self.physics_step_ns, "must be positive");
+            reject("physics_step_ns", self.physics_step_ns, "must be positive")?;
         }
         if self.control_period_ns == 0 {
-            return reject(
+            reject(
                 "control_period_ns",
                 self.control_period_ns,
                 "must be positive",
-            );
+            )?;
         }
         let pose = &self.initial_tool_pose_in_base;
         let pose_finite = pose.translation.vector.iter().all(|c| c.is_finite())
             && pose.rotation.coords.iter().all(|c| c.is_finite());
         if !pose_finite {
-            return reject("initial_tool_pose_in_base", pose, "must be finite");
+            reject("initial_tool_pose_in_base", pose, "must be finite")?;
         }
         non_negative("min_opening_m", self.min_opening_m)?;
         finite("max_opening_m", self.max_opening_m)?;
         if self.max_opening_m < self.min_opening_m {
-            return reject(
+            reject(
                 "max_opening_m",
                 self.max_opening_m,
                 "must not be below min_opening_m",
-            );
+            )?;
         }
         finite("initial_opening_m", self.initial_opening_m)?;
         if !(self.min_opening_m..=self.max_opening_m).contains(&self.initial_opening_m) {
-            return reject(
+            reject(
                 "initial_opening_m",
                 self.initial_opening_m,
                 "must lie within [min_opening_m, max_opening_m]",
-            );
+            )?;
         }
         if !self
             .lag_time_constant_s
             .iter()
             .all(|t| t.is_finite() && *t >= 0.0)
         {
-            return reject(
+            reject(
                 "lag_time_constant_s",
                 self.lag_time_constant_s,
                 "must be finite and not negative on every axis",
-            );
+            )?;
         }
         positive("max_linear_speed_m_s", self.max_linear_speed_m_s)?;
         positive("max_angular_speed_rad_s", self.max_angular_speed_rad_s)?;
@@ -161,13 +119,13 @@ fn validate_box(object: &BoxConfig) -> Result<(), IntegratorConfigError> {
     positive("object.mass_kg", object.mass_kg)?;
     non_negative("object.friction_coefficient", object.friction_coefficient)?;
     if !object.position_xy_m.iter().all(|c| c.is_finite()) {
-        return reject(
+        reject(
             "object.position_xy_m",
             object.position_xy_m.as_slice(),
             "must be finite",
-        );
+        )?;
     }
-    finite("object.yaw_rad", object.yaw_rad)
+    Ok(finite("object.yaw_rad", object.yaw_rad)?)
 }
 
 #[cfg(test)]

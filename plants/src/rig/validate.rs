@@ -5,12 +5,11 @@ use std::f64::consts::FRAC_PI_2;
 
 use thiserror::Error;
 
-use deft_framework::SampleRate;
-
 use super::config::{
     BoxFixture, BoxRoll, FingerRigConfig, Fingertip, Fixture, PinFixture, PinMotion, SlideFixture,
     StageDrive, StressRateTipConfig, TactileTipConfig,
 };
+use crate::config_check::{InvalidField, finite, non_negative, positive, rate, reject};
 use crate::sensors::contact_patch::ContactPatchError;
 use crate::sensors::fingertip_ft::{FingertipForceSensor, FingertipForceSensorError};
 use crate::sensors::lumped_finger::{BaseDisturbance, LumpedFingerConfig, LumpedFingerConfigError};
@@ -88,46 +87,18 @@ impl FingerRigConfigError {
     }
 }
 
-fn reject<T: std::fmt::Debug>(
-    field: &'static str,
-    value: T,
-    requirement: &'static str,
-) -> Result<(), FingerRigConfigError> {
-    Err(FingerRigConfigError::Invalid {
-        field,
-        value: format!("{value:?}"),
-        requirement,
-    })
-}
-
-fn finite(field: &'static str, value: f64) -> Result<(), FingerRigConfigError> {
-    if value.is_finite() {
-        Ok(())
-    } else {
-        reject(field, value, "must be finite")
-    }
-}
-
-fn positive(field: &'static str, value: f64) -> Result<(), FingerRigConfigError> {
-    finite(field, value)?;
-    if value > 0.0 {
-        Ok(())
-    } else {
-        reject(field, value, "must be positive")
-    }
-}
-
-fn non_negative(field: &'static str, value: f64) -> Result<(), FingerRigConfigError> {
-    finite(field, value)?;
-    if value >= 0.0 {
-        Ok(())
-    } else {
-        reject(field, value, "must not be negative")
+impl From<InvalidField> for FingerRigConfigError {
+    fn from(e: InvalidField) -> Self {
+        FingerRigConfigError::Invalid {
+            field: e.field,
+            value: e.value,
+            requirement: e.requirement,
+        }
     }
 }
 
 /// An angle strictly inside (−π/2, π/2): a contact on the fingertip's front half.
-fn front_angle(field: &'static str, value: f64) -> Result<(), FingerRigConfigError> {
+fn front_angle(field: &'static str, value: f64) -> Result<(), InvalidField> {
     finite(field, value)?;
     if value.abs() < FRAC_PI_2 {
         Ok(())
@@ -136,26 +107,18 @@ fn front_angle(field: &'static str, value: f64) -> Result<(), FingerRigConfigErr
     }
 }
 
-fn rate(field: &'static str, rate: SampleRate) -> Result<(), FingerRigConfigError> {
-    if rate.period_ns == 0 {
-        reject(field, rate, "must have a positive period_ns")
-    } else {
-        Ok(())
-    }
-}
-
 impl FingerRigConfig {
     /// Accepts the config or names the first field that is out of range.
     pub fn validate(&self) -> Result<(), FingerRigConfigError> {
         if self.physics_step_ns == 0 {
-            return reject("physics_step_ns", self.physics_step_ns, "must be positive");
+            reject("physics_step_ns", self.physics_step_ns, "must be positive")?;
         }
         if self.control_period_ns == 0 {
-            return reject(
+            reject(
                 "control_period_ns",
                 self.control_period_ns,
                 "must be positive",
-            );
+            )?;
         }
         let stage = &self.stage;
         finite("stage.initial_position_m[0]", stage.initial_position_m[0])?;
@@ -184,11 +147,11 @@ impl FingerRigConfig {
 
 fn validate_stress_rate_tip(tip: &StressRateTipConfig) -> Result<(), FingerRigConfigError> {
     if tip.lumped.disturbance != BaseDisturbance::None {
-        return reject(
+        reject(
             "fingertip.lumped.disturbance",
             tip.lumped.disturbance,
             "must be None: the stage's `drive` owns the base vibration",
-        );
+        )?;
     }
     tip.lumped
         .validate()
@@ -225,17 +188,17 @@ fn validate_tactile_tip(tip: &TactileTipConfig) -> Result<(), FingerRigConfigErr
     })?;
     let outer = tip.array.outer_radius_m();
     if (tip.force_torque.tip_radius_m - outer).abs() > 1e-9 {
-        return reject(
+        reject(
             "fingertip.force_torque.tip_radius_m",
             tip.force_torque.tip_radius_m,
             "must equal the tactile array's outer radius (core/2 + sensor + skin)",
-        );
+        )?;
     }
     positive("fingertip.length_m", tip.length_m)?;
-    positive(
+    Ok(positive(
         "fingertip.skin_stiffness_n_per_m",
         tip.skin_stiffness_n_per_m,
-    )
+    )?)
 }
 
 fn validate_fixture(fixture: &Fixture) -> Result<(), FingerRigConfigError> {
@@ -243,7 +206,10 @@ fn validate_fixture(fixture: &Fixture) -> Result<(), FingerRigConfigError> {
         Fixture::None => Ok(()),
         Fixture::Plate(plate) => {
             finite("fixture.surface_x_m", plate.surface_x_m)?;
-            front_angle("fixture.contact_angle_rad", plate.contact_angle_rad)
+            Ok(front_angle(
+                "fixture.contact_angle_rad",
+                plate.contact_angle_rad,
+            )?)
         }
         Fixture::Slide(slide) => validate_slide(slide),
         Fixture::Pin(pin) => validate_pin(pin),
@@ -257,15 +223,15 @@ fn validate_slide(slide: &SlideFixture) -> Result<(), FingerRigConfigError> {
     non_negative("fixture.friction_coefficient", slide.friction_coefficient)?;
     positive("fixture.kinetic_ratio", slide.kinetic_ratio)?;
     if slide.kinetic_ratio > 1.0 {
-        return reject(
+        reject(
             "fixture.kinetic_ratio",
             slide.kinetic_ratio,
             "must not exceed 1 (kinetic friction is at most static friction)",
-        );
+        )?;
     }
     positive("fixture.mass_kg", slide.mass_kg)?;
     front_angle("fixture.contact_angle_rad", slide.contact_angle_rad)?;
-    non_negative("fixture.release_s", slide.release_s)
+    Ok(non_negative("fixture.release_s", slide.release_s)?)
 }
 
 /// The force program shared by the pin and the box.
@@ -274,7 +240,7 @@ fn validate_grasp(
     force_ramp_s: f64,
     impact_overshoot_n: f64,
     impact_duration_s: f64,
-) -> Result<(), FingerRigConfigError> {
+) -> Result<(), InvalidField> {
     non_negative("fixture.grasp_force_n", grasp_force_n)?;
     non_negative("fixture.force_ramp_s", force_ramp_s)?;
     non_negative("fixture.impact_overshoot_n", impact_overshoot_n)?;
@@ -286,7 +252,7 @@ fn validate_program(
     fields: [&'static str; 2],
     amplitude_rad: f64,
     period_s: f64,
-) -> Result<(), FingerRigConfigError> {
+) -> Result<(), InvalidField> {
     front_angle(fields[0], amplitude_rad)?;
     positive(fields[1], period_s)
 }
@@ -316,11 +282,11 @@ fn validate_pin(pin: &PinFixture) -> Result<(), FingerRigConfigError> {
             )?;
             // The force must keep pressing: |ψ − θc| < π/2 over the whole program.
             if (pin.contact_angle_rad.abs() + amplitude_rad.abs()) >= FRAC_PI_2 {
-                return reject(
+                reject(
                     "fixture.motion.amplitude_rad",
                     amplitude_rad,
                     "plus |contact_angle_rad| must stay below π/2 (the pin must push)",
-                );
+                )?;
             }
             Ok(())
         }
@@ -343,10 +309,10 @@ fn validate_box(b: &BoxFixture) -> Result<(), FingerRigConfigError> {
             amplitude_rad,
             period_s,
             ..
-        } => validate_program(
+        } => Ok(validate_program(
             ["fixture.roll.amplitude_rad", "fixture.roll.period_s"],
             amplitude_rad,
             period_s,
-        ),
+        )?),
     }
 }

@@ -6,6 +6,8 @@ use thiserror::Error;
 
 use deft_framework::SampleRate;
 
+use crate::config_check::{InvalidField, non_negative, positive, reject};
+
 /// Everything that defines a [`super::LumpedFinger`]. Units are in the field names.
 ///
 /// The default is the thesis's fingertip (§2.3.1) on the smooth direct-drive planar hand
@@ -121,21 +123,21 @@ impl LumpedFingerConfig {
         positive("accelerometer_range_v", self.accelerometer_range_v)?;
         non_negative("accelerometer_noise_v", self.accelerometer_noise_v)?;
         if self.force_rate.period_ns == 0 {
-            return reject("force_rate.period_ns", 0, "must be positive");
+            reject("force_rate.period_ns", 0, "must be positive")?;
         }
         if self.accelerometer_rate.period_ns == 0 {
-            return reject("accelerometer_rate.period_ns", 0, "must be positive");
+            reject("accelerometer_rate.period_ns", 0, "must be positive")?;
         }
         if let BaseDisturbance::Geared(g) = &self.disturbance {
             g.validate()?;
         }
         let fastest = self.fastest_rate_rad_s();
         if fastest * self.max_substep_s > MAX_OMEGA_H {
-            return reject(
+            reject(
                 "max_substep_s",
                 self.max_substep_s,
                 "is too long for the fastest mode of the finger (ω·h must be ≤ 2 for RK4)",
-            );
+            )?;
         }
         Ok(())
     }
@@ -239,11 +241,11 @@ impl GearedVibration {
         non_negative("disturbance.mesh_m_s2", self.mesh_m_s2)?;
         non_negative("disturbance.mesh_hz_per_m_s", self.mesh_hz_per_m_s)?;
         if self.mesh_m_s2 > 0.0 && self.mesh_hz_per_m_s == 0.0 {
-            return reject(
+            reject(
                 "disturbance.mesh_hz_per_m_s",
                 0.0,
                 "must be positive when there is a gear-mesh tone",
-            );
+            )?;
         }
         Ok(())
     }
@@ -270,34 +272,12 @@ pub struct LumpedFingerConfigError {
     pub requirement: &'static str,
 }
 
-fn reject<T: std::fmt::Debug>(
-    field: &'static str,
-    value: T,
-    requirement: &'static str,
-) -> Result<(), LumpedFingerConfigError> {
-    Err(LumpedFingerConfigError {
-        field,
-        value: format!("{value:?}"),
-        requirement,
-    })
-}
-
-fn positive(field: &'static str, value: f64) -> Result<(), LumpedFingerConfigError> {
-    if !value.is_finite() {
-        reject(field, value, "must be finite")
-    } else if value <= 0.0 {
-        reject(field, value, "must be positive")
-    } else {
-        Ok(())
-    }
-}
-
-fn non_negative(field: &'static str, value: f64) -> Result<(), LumpedFingerConfigError> {
-    if !value.is_finite() {
-        reject(field, value, "must be finite")
-    } else if value < 0.0 {
-        reject(field, value, "must not be negative")
-    } else {
-        Ok(())
+impl From<InvalidField> for LumpedFingerConfigError {
+    fn from(e: InvalidField) -> Self {
+        LumpedFingerConfigError {
+            field: e.field,
+            value: e.value,
+            requirement: e.requirement,
+        }
     }
 }
