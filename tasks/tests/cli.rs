@@ -1,41 +1,10 @@
 //! The `deft` program end to end: exit codes and the error messages bad input gets.
 
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
-const EXAMPLE_TASK: &str = include_str!("../library/reach_and_grasp.task.ron");
-const EXAMPLE_SCENARIO: &str = include_str!("../library/reach_and_grasp.scenario.ron");
-
-struct Output {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn deft(args: &[&str]) -> Output {
-    let out = Command::new(env!("CARGO_BIN_EXE_deft"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .env("RUST_BACKTRACE", "1")
-        .output()
-        .expect("deft runs");
-    Output {
-        code: out
-            .status
-            .code()
-            .expect("deft exits normally, not by a signal"),
-        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
-        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
-    }
-}
-
-/// A fresh folder for one test's files.
-fn scratch(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("deft-cli-{}-{test}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use common::*;
 
 /// The example task with one edit, written to `dir/name`.
 fn edited_task(dir: &Path, name: &str, from: &str, to: &str) -> (PathBuf, String) {
@@ -47,19 +16,6 @@ fn edited_task(dir: &Path, name: &str, from: &str, to: &str) -> (PathBuf, String
     let path = dir.join(name);
     std::fs::write(&path, &text).unwrap();
     (path, text)
-}
-
-/// `path:line:col` of the first occurrence of `needle` in `text` (1-based, chars).
-fn location_of(path: &Path, text: &str, needle: &str) -> String {
-    location_at(path, text, text.find(needle).expect("needle in text"))
-}
-
-/// `path:line:col` of the byte `offset` of `text`.
-fn location_at(path: &Path, text: &str, offset: usize) -> String {
-    let before = &text[..offset];
-    let line = before.matches('\n').count() + 1;
-    let col = before.rsplit('\n').next().unwrap().chars().count() + 1;
-    format!("{}:{line}:{col}", path.display())
 }
 
 /// Bad input: exit 2, the message, the exact location, the offending line shown, a

@@ -1,8 +1,11 @@
 //! The contact, break-of-contact and slip events in task files: parsing, `deft list`,
 //! located errors, the check against a plant, and a run that transitions on one.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod common;
+
+use std::path::Path;
+
+use common::*;
 
 use deft_tasks::load::{parse, ron_options};
 use deft_tasks::registry::{contact_signals, events};
@@ -10,9 +13,6 @@ use deft_tasks::source::SourceFile;
 use deft_tasks::spec::{
     EventSpec, FingerChoice, NodeSpec, SignalChoice, StripChoice, TaskSpec, TransitionSpec,
 };
-
-const EXAMPLE_TASK: &str = include_str!("../library/reach_and_grasp.task.ron");
-const EXAMPLE_SCENARIO: &str = include_str!("../library/reach_and_grasp.scenario.ron");
 
 /// A task whose transitions and guards use every new event.
 const EVENTS_TASK: &str = r#"Task(
@@ -41,55 +41,6 @@ const EVENTS_TASK: &str = r#"Task(
     ),
 )
 "#;
-
-struct Output {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn deft(args: &[&str]) -> Output {
-    let out = Command::new(env!("CARGO_BIN_EXE_deft"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("deft runs");
-    Output {
-        code: out.status.code().expect("deft exits normally"),
-        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
-        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
-    }
-}
-
-/// A fresh folder for one test's files.
-fn scratch(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("deft-events-{}-{test}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-/// `text` with one edit, written to `dir/name`.
-fn write_edited(dir: &Path, name: &str, text: &str, from: &str, to: &str) -> (PathBuf, String) {
-    assert!(text.contains(from), "the text contains {from:?}");
-    let text = text.replacen(from, to, 1);
-    let path = dir.join(name);
-    std::fs::write(&path, &text).unwrap();
-    (path, text)
-}
-
-/// `path:line:col` of the first occurrence of `needle` in `text` (1-based, chars).
-fn location_of(path: &Path, text: &str, needle: &str) -> String {
-    location_at(path, text, text.find(needle).expect("needle in text"))
-}
-
-/// `path:line:col` of the byte `offset` of `text`.
-fn location_at(path: &Path, text: &str, offset: usize) -> String {
-    let before = &text[..offset];
-    let line = before.matches('\n').count() + 1;
-    let col = before.rsplit('\n').next().unwrap().chars().count() + 1;
-    format!("{}:{line}:{col}", path.display())
-}
 
 /// Exit 2 with `message` at `location`, and no panic.
 fn assert_error_at(out: &Output, message: &str, location: &str) {
