@@ -16,8 +16,6 @@
 //! Before measuring, the bench counts heap allocations made by `load`, `step` and `read`
 //! over a simulated second (they must be none) and prints the count.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -26,29 +24,10 @@ use deft_plants::sensors::tactile::{
     ContactShape, TactileArray, TactileArrayConfig, TactileContact, TactileSensor,
 };
 
-/// Counts allocations made by the current thread.
-struct Counting;
+#[path = "../tests/counting_alloc/mod.rs"]
+mod counting_alloc;
 
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|n| n.set(n.get() + 1));
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.with(|n| n.set(n.get() + 1));
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
+use counting_alloc::allocations;
 
 fn pin() -> TactileContact {
     TactileContact::normal(-3e-3, 0.4e-3, 2.0, ContactShape::sphere(0.0016)).with_shear(0.6, 0.1)
@@ -59,7 +38,7 @@ fn flat() -> TactileContact {
 }
 
 fn count_allocations(sensor: &mut TactileSensor, array: &TactileArray) -> usize {
-    let before = ALLOCATIONS.with(Cell::get);
+    let before = allocations();
     let contacts = [pin()];
     // One simulated second at a 1 ms physics step: 30 scans, 1000 steps and reads.
     for k in 0..1000u64 {
@@ -67,7 +46,7 @@ fn count_allocations(sensor: &mut TactileSensor, array: &TactileArray) -> usize 
         black_box(sensor.read());
         black_box(array.load(&contacts));
     }
-    ALLOCATIONS.with(Cell::get) - before
+    allocations() - before
 }
 
 fn tactile(c: &mut Criterion) {

@@ -2,9 +2,6 @@
 //! `Plant` interface: stage kinematics, contact physics, and what each sensor reports.
 //! Figures are printed (run with `--nocapture` to read them).
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-
 use deft_framework::{
     Axis, AxisSet, AxisVector, Command, ControlMode, GroundTruth, ModeSet, N_STRESS_STRIPS,
     Percepts, PlanarWrench, Plant, SensorKind, TactileFrame,
@@ -15,35 +12,9 @@ use deft_plants::rig::{
 };
 use deft_plants::sensors::lumped_finger::GearedVibration;
 
-// ---------------------------------------------------------------------------------------
-// Allocation counting (per thread, so parallel tests do not interfere).
+mod counting_alloc;
 
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|n| n.set(n.get() + 1));
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.with(|n| n.set(n.get() + 1));
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
-
-fn allocations() -> usize {
-    ALLOCATIONS.with(Cell::get)
-}
+use counting_alloc::allocations;
 
 // ---------------------------------------------------------------------------------------
 // Helpers.
