@@ -9,9 +9,9 @@ use crate::axes::{Axis, AxisSet};
 use crate::command::{AxisVector, ControlMode};
 use crate::linalg::TaskSolve;
 
-/// Most task rows one effort can hold. Twelve covers a stereo point-to-point task
-/// (4 image coordinates) stacked with axis tasks on every axis, with room to spare.
-pub const MAX_TASK_ROWS: usize = 12;
+// The row capacity is the solver's: an effort never holds more rows than `linalg` can
+// decompose. It lives there so that `linalg` needs nothing from this module.
+pub use crate::linalg::MAX_TASK_ROWS;
 
 /// Task Jacobian rows and desired task velocities.
 #[derive(Clone, Copy, Debug, PartialEq)]

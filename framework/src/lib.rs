@@ -4,15 +4,22 @@
 //! One control tick: the plant is sensed into [`Percepts`]; detectors turn percepts into
 //! events; the [`Phases`] machine picks the running node; nodes produce an [`Effort`]
 //! each (task Jacobian rows and desired task velocities); combinators ([`Serial`],
-//! [`Prioritized`], [`Orthogonal`]) merge them; the result becomes a [`Command`] for the
+//! [`Prioritized`], [`Orthogonal`]) merge them, and [`Fallback`], [`Retry`] and
+//! [`Timeout`] recover from failures; the result becomes a [`Command`] for the
 //! plant, and a [`TraceRow`] records the tick. [`Runner`] is that loop; [`Harness`]
-//! unit-tests one node against scripted percepts.
+//! unit-tests one node against scripted percepts. Each node and detector declares its
+//! file form next to its code (see [`form`](mod@form)).
+
+#![warn(missing_docs)]
 
 pub mod axes;
 pub mod combinators;
 pub mod command;
+pub mod detector;
 pub mod effort;
+pub mod event_kind;
 pub mod events;
+pub mod form;
 pub mod harness;
 pub mod linalg;
 pub mod metrics;
@@ -23,17 +30,22 @@ pub mod phases;
 pub mod plant;
 pub mod runner;
 pub mod sample;
+pub mod testing;
 pub mod time;
 pub mod trace;
 
 pub use axes::{Axis, AxisSet, N_AXES};
-pub use combinators::{Orthogonal, OverlapError, Prioritized, Serial};
+pub use combinators::{
+    Fallback, FallbackForm, Orthogonal, OrthogonalForm, OverlapError, Prioritized, PrioritizedForm,
+    Retry, RetryForm, Serial, SerialForm, Timeout, TimeoutForm,
+};
 pub use command::{
     AxisVector, Command, ControlMode, GraspModel, ModeKind, ModeSet, ObjectStiffness,
 };
 pub use effort::{Effort, MAX_TASK_ROWS};
 pub use events::{
-    After, Detector, EventKind, EventMask, ForceAbove, ForceSource, NodeDone, NodeFailed,
+    After, AfterForm, Detector, DoneForm, EventKind, EventSet, FailedForm, ForceAbove,
+    ForceAboveForm, ForceSource, ForceSourceForm, NodeDone, NodeFailed,
 };
 pub use harness::{Harness, Step, run_detector};
 pub use metrics::{Metrics, PhaseEntry};
@@ -43,7 +55,9 @@ pub use percepts::{
     FingerPercepts, N_FINGERS, N_STRESS_STRIPS, Percepts, PlanarWrench, TACTILE_COLS, TACTILE_ROWS,
     TactileFrame, ToolState, Wrench,
 };
-pub use phases::{Phase, Phases, PhasesError, Target, Transition};
+pub use phases::{
+    Phase, PhaseForm, Phases, PhasesError, PhasesForm, Target, TargetForm, Transition,
+};
 pub use plant::{ContactPoint, GroundTruth, Plant, PlantSpec, SensorSpec};
 pub use runner::{FailReason, Outcome, RunConfig, Runner};
 pub use sample::{SampleRate, SampledChannel, Stamped};

@@ -12,7 +12,11 @@
 
 use crate::axes::N_AXES;
 use crate::command::AxisVector;
-use crate::effort::MAX_TASK_ROWS;
+
+/// Most task rows one effort can hold (and so the solver decomposes). Twelve covers a
+/// stereo point-to-point task (4 image coordinates) stacked with axis tasks on every
+/// axis, with room to spare.
+pub const MAX_TASK_ROWS: usize = 12;
 
 /// Below this fraction of the largest singular value a direction is damped (§ damped
 /// least squares: the inverse gain ramps linearly to zero instead of growing as 1/σ).

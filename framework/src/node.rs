@@ -3,7 +3,7 @@
 use std::cell::Cell;
 
 use crate::effort::Effort;
-use crate::events::EventMask;
+use crate::event_kind::EventSet;
 use crate::needs::Needs;
 use crate::percepts::Percepts;
 use crate::time::Nanos;
@@ -40,19 +40,19 @@ impl Status {
 /// the active phase). Interior mutability keeps the tick signature `&TickContext`.
 #[derive(Debug, Default)]
 pub struct TickLog {
-    events: Cell<EventMask>,
+    events: Cell<EventSet>,
     phase: Cell<Option<u16>>,
 }
 
 impl TickLog {
     /// Forgets the previous tick's notes.
     pub fn clear(&self) {
-        self.events.set(EventMask::EMPTY);
+        self.events.set(EventSet::EMPTY);
         self.phase.set(None);
     }
 
     /// Notes that events fired.
-    pub fn note_events(&self, events: EventMask) {
+    pub fn note_events(&self, events: EventSet) {
         self.events.set(self.events.get().union(events));
     }
 
@@ -66,7 +66,7 @@ impl TickLog {
     }
 
     /// Events noted this tick.
-    pub fn events(&self) -> EventMask {
+    pub fn events(&self) -> EventSet {
         self.events.get()
     }
 

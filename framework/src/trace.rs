@@ -7,7 +7,7 @@ use std::io::{self, Write};
 use nalgebra::Vector3;
 
 use crate::command::{AxisVector, ModeKind};
-use crate::events::EventMask;
+use crate::event_kind::EventSet;
 use crate::node::Status;
 use crate::percepts::{N_FINGERS, N_STRESS_STRIPS, Percepts};
 use crate::plant::GroundTruth;
@@ -82,7 +82,7 @@ pub struct TraceRow {
     /// Index of the root phase machine's active phase.
     pub phase: Option<u16>,
     /// Events that fired.
-    pub events: EventMask,
+    pub events: EventSet,
     /// What the root node reported.
     pub status: Status,
     /// The command sent to the plant.

@@ -443,10 +443,10 @@ fn the_trace_records_the_events_that_fired_and_the_active_phase() {
             vec![],
             vec![],
             vec![],
-            vec![EventKind::Done],
+            vec![EventKind::DONE],
             vec![],
             vec![],
-            vec![EventKind::After],
+            vec![EventKind::AFTER],
         ]
     );
     let names: Vec<&str> = rows.iter().map(|r| trace.phase_name(r)).collect();
@@ -495,7 +495,7 @@ fn a_guard_and_a_transition_firing_together_are_both_noted_and_the_guard_wins() 
     assert_eq!(last.time_ns, 40 * MS);
     assert_eq!(
         last.events.iter().collect::<Vec<_>>(),
-        [EventKind::After, EventKind::ForceAbove]
+        [EventKind::FORCE_ABOVE, EventKind::AFTER] // in firing order: guards first
     );
     assert_eq!(trace.phase_name(last), "a");
     assert_eq!(last.status, Status::Failed);

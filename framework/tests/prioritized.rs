@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{Lcg, MS, Probe};
+use common::{MS, Probe, TestRng};
 use deft_framework::linalg::DAMPING_THRESHOLD;
 use deft_framework::{Axis, AxisVector, Harness, Node, Percepts, Prioritized};
 use nalgebra::{DMatrix, DVector};
@@ -58,7 +58,7 @@ fn inverse_condition(j: &[AxisVector]) -> f64 {
 
 /// A random Jacobian of `k` rows whose condition number is below 50, so that damping
 /// is nowhere near (it starts at σ < 1e-3 σ_max) and J⁺ is the exact pseudo-inverse.
-fn well_conditioned(rng: &mut Lcg, k: usize) -> Vec<AxisVector> {
+fn well_conditioned(rng: &mut TestRng, k: usize) -> Vec<AxisVector> {
     loop {
         let j = rng.rows(k);
         if inverse_condition(&j) > 1.0 / 50.0 {
@@ -77,7 +77,7 @@ fn to_axis(v: &DVector<f64>) -> AxisVector {
 
 #[test]
 fn two_levels_lower_level_never_disturbs_the_first() {
-    let mut rng = Lcg::new(1);
+    let mut rng = TestRng::new(1);
     let mut nontrivial = 0;
     for _ in 0..500 {
         let (k1, k2) = (rng.range(1, 4), rng.range(1, 4));
@@ -104,7 +104,7 @@ fn two_levels_lower_level_never_disturbs_the_first() {
 
 #[test]
 fn two_levels_first_level_is_met_exactly_when_well_conditioned() {
-    let mut rng = Lcg::new(2);
+    let mut rng = TestRng::new(2);
     for _ in 0..200 {
         let (k1, k2) = (rng.range(1, 4), rng.range(1, 4));
         let j1 = well_conditioned(&mut rng, k1);
@@ -117,7 +117,7 @@ fn two_levels_first_level_is_met_exactly_when_well_conditioned() {
 
 #[test]
 fn three_levels_are_a_strict_hierarchy() {
-    let mut rng = Lcg::new(3);
+    let mut rng = TestRng::new(3);
     let mut nontrivial = 0;
     for _ in 0..500 {
         let ks = [rng.range(1, 4), rng.range(1, 4), rng.range(1, 4)];
@@ -180,7 +180,7 @@ fn three_levels_with_overlapping_row_spaces_use_the_augmented_projector() {
 
 #[test]
 fn two_levels_equal_eq_4_7_with_independent_pseudo_inverses() {
-    let mut rng = Lcg::new(4);
+    let mut rng = TestRng::new(4);
     for _ in 0..300 {
         let (k1, k2) = (rng.range(1, 4), rng.range(1, 4));
         let j1 = well_conditioned(&mut rng, k1);
@@ -200,7 +200,7 @@ fn two_levels_equal_eq_4_7_with_independent_pseudo_inverses() {
 
 #[test]
 fn either_order_of_priority_meets_its_top_level_exactly() {
-    let mut rng = Lcg::new(5);
+    let mut rng = TestRng::new(5);
     let mut order_mattered = 0;
     for _ in 0..300 {
         let (ka, kb) = (rng.range(1, 4), rng.range(1, 4));
@@ -274,7 +274,7 @@ struct SingularCase {
     along_r: f64,
 }
 
-fn singular_cases(rng: &mut Lcg) -> Vec<SingularCase> {
+fn singular_cases(rng: &mut TestRng) -> Vec<SingularCase> {
     let r = rng.row();
     let mut e3 = AxisVector::zeros();
     e3[3] = 1.0;
@@ -329,7 +329,7 @@ fn singular_cases(rng: &mut Lcg) -> Vec<SingularCase> {
 
 #[test]
 fn singular_first_level_gives_finite_bounded_commands_and_keeps_its_null_space() {
-    let mut rng = Lcg::new(6);
+    let mut rng = TestRng::new(6);
     for trial in 0..50 {
         let cases = singular_cases(&mut rng);
         let j2 = well_conditioned(&mut rng, 3);

@@ -6,7 +6,7 @@ mod common;
 use common::{MS, MoveTo, NoisyIntegrator, Probe};
 use deft_framework::trace::CSV_HEADER;
 use deft_framework::{
-    Axis, AxisSet, ControlMode, EventMask, FailReason, GroundTruth, ModeKind, Node, Outcome,
+    Axis, AxisSet, ControlMode, EventSet, FailReason, GroundTruth, ModeKind, Node, Outcome,
     PerceptSummary, Plant, RunConfig, Runner, Status, Trace, TraceRow, nanos_to_seconds,
 };
 
@@ -73,7 +73,7 @@ fn a_task_runs_to_completion_on_the_noisy_plant() {
     for (i, row) in rows.iter().enumerate() {
         assert_eq!(row.time_ns, i as u64 * PERIOD);
         assert_eq!(row.phase, None);
-        assert_eq!(row.events, EventMask::EMPTY);
+        assert_eq!(row.events, EventSet::EMPTY);
         assert_eq!(row.mode, ModeKind::Velocity);
         // The command is the node's P law on what it sensed, on vx only.
         let sensed = PerceptSummary::of(&row.percepts).tool_position_m.x;
@@ -326,8 +326,8 @@ fn missing_channels_are_empty_in_csv_and_null_in_json_and_events_are_named() {
     let row = TraceRow {
         time_ns: 20 * MS,
         phase: Some(1),
-        events: EventMask::of(deft_framework::EventKind::Contact)
-            .union(EventMask::of(deft_framework::EventKind::Done)),
+        events: EventSet::of(deft_framework::EventKind::new("Contact"))
+            .union(EventSet::of(deft_framework::EventKind::DONE)),
         status: Status::Running,
         command: deft_framework::AxisVector::zeros(),
         mode: ModeKind::ForceFloat,
@@ -344,7 +344,7 @@ fn missing_channels_are_empty_in_csv_and_null_in_json_and_events_are_named() {
     let fields: Vec<&str> = line.split(',').collect();
     let col = |name: &str| CSV_HEADER.iter().position(|h| *h == name).unwrap();
     assert_eq!(fields[col("phase")], "grasp");
-    assert_eq!(fields[col("events")], "Done Contact");
+    assert_eq!(fields[col("events")], "Contact Done");
     assert_eq!(fields[col("mode")], "ForceFloat");
     for name in [
         "tool_x",
@@ -359,7 +359,7 @@ fn missing_channels_are_empty_in_csv_and_null_in_json_and_events_are_named() {
 
     let text = jsonl(&trace);
     let obj: serde_json::Value = serde_json::from_str(text.lines().next().unwrap()).unwrap();
-    assert_eq!(obj["events"], serde_json::json!(["Done", "Contact"]));
+    assert_eq!(obj["events"], serde_json::json!(["Contact", "Done"]));
     assert_eq!(obj["phase"], "grasp");
     assert!(obj["tool_x"].is_null() && obj["object_yaw"].is_null());
     assert_eq!(obj["true_finger0_force"].as_f64(), Some(0.0));

@@ -1,5 +1,5 @@
-//! The checks shared by the plants' config validators: one error shape naming the
-//! offending field, and the range checks every config repeats. Each config keeps its own
+//! The checks shared by the plants' and their sensors' config validators: one error
+//! shape naming the offending field, and the range checks every config repeats. Each config keeps its own
 //! public error type and converts an [`InvalidField`] into it with `?`.
 
 use std::fmt::Debug;
@@ -62,6 +62,19 @@ pub fn non_negative(field: &'static str, value: f64) -> Result<(), InvalidField>
     }
 }
 
+/// The value must be finite and within `[min, max]` (the field's docs say why).
+pub fn within(field: &'static str, value: f64, min: f64, max: f64) -> Result<(), InvalidField> {
+    if value.is_finite() && (min..=max).contains(&value) {
+        Ok(())
+    } else {
+        reject(
+            field,
+            value,
+            "is outside its allowed range (see the field's docs)",
+        )
+    }
+}
+
 /// A sample rate must have a positive period.
 pub fn rate(field: &'static str, rate: SampleRate) -> Result<(), InvalidField> {
     if rate.period_ns == 0 {
@@ -99,5 +112,10 @@ mod tests {
             latency_ns: 0,
         };
         assert_eq!(rate("d", zero).unwrap_err().field, "d");
+        assert_eq!(within("e", 0.5, 0.0, 0.5), Ok(()));
+        assert_eq!(
+            message(within("e", 0.6, 0.0, 0.5)),
+            "`e` = 0.6 is outside its allowed range (see the field's docs)"
+        );
     }
 }

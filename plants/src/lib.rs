@@ -1,7 +1,9 @@
 //! deft-plants: simulated robots, worlds and sensor physics for deft.
 //!
 //! - `config_check`: the range checks and the field-naming error shared by the
-//!   plants' config validators (crate-private).
+//!   plants' and their sensors' config validators (crate-private).
+//! - `form_time`: a scenario file's rates and durations as nanoseconds, with errors at
+//!   the field (crate-private).
 //! - [`integrator`]: the tool frame as a velocity integrator with a parallel-jaw grip
 //!   and a rigid box, for the framework's tests and first examples.
 //! - [`geometry`]: the one place where nalgebra types cross into parry's.
@@ -14,6 +16,7 @@
 #![warn(missing_docs)]
 
 pub(crate) mod config_check;
+pub(crate) mod form_time;
 pub mod geometry;
 pub mod integrator;
 pub mod noise;

@@ -6,6 +6,13 @@
 //!   as a velocity-controlled integrator, §4.2.1).
 //! - [`grasp`]: the force-feedback grasp primitives of §4.2.2 (eq 4.3–4.5) on the
 //!   fingers' normal-force channel.
+//! - [`detect`]: contact, break-of-contact and slip detectors (§2.3–2.4).
+//!
+//! Every primitive and detector declares its file form (`MoveToForm as "MoveTo"`, …,
+//! [`detect::ContactForm`], …) in its own file, with the field names, defaults, checks
+//! and docs a task file uses; a node holds its form, so each field is named once.
+
+#![warn(missing_docs)]
 
 pub mod analysis;
 pub mod detect;
@@ -13,5 +20,11 @@ pub mod grasp;
 pub mod motion;
 pub mod perception;
 
-pub use grasp::{IncreaseGraspForce, MakeContact, MakeTwoFingerContact};
-pub use motion::{MoveTo, StayOnLine, TurnTo};
+#[cfg(test)]
+mod form_testing;
+
+pub use grasp::{
+    IncreaseGraspForce, IncreaseGraspForceForm, MakeContact, MakeContactForm, MakeTwoFingerContact,
+    MakeTwoFingerContactForm,
+};
+pub use motion::{MoveTo, MoveToForm, StayOnLine, StayOnLineForm, TurnTo, TurnToForm};

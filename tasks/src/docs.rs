@@ -1,163 +1,381 @@
-//! Documentation of the RON formats as data, so `deft list` shows every node, event,
-//! plant and expectation with its fields, and the text cannot drift from the code: the
-//! [`ron_struct!`](crate::ron_struct) macro writes a spec struct, its serde
-//! deserialisation, its field checks and its [`ItemDoc`] from one declaration.
+//! What `deft list` prints: every item a task or scenario file may name, with its
+//! fields and docs, in sections. Nodes, events and plants come from the registry's lists
+//! (each item's docs are declared with its form); the rest are tasks' own formats.
 
-/// One field of a RON item.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct FieldDoc {
-    /// Field name as written in files.
-    pub name: &'static str,
-    /// Its Rust type, as a hint of the RON syntax (`f64`, `(f64, f64, f64)`, `String`).
-    pub ty: &'static str,
-    /// Default value as written in the source, or `None` if the field is required.
-    pub default: Option<&'static str>,
-    /// What it is, with its unit.
-    pub doc: &'static str,
+use deft_framework::form::{Documented, ItemDoc};
+use deft_primitives::detect;
+
+use crate::registry::{EventKindName, EventSpec, NodeSpec, PlantChoice};
+use crate::spec::*;
+
+/// One section of `deft list`.
+pub struct Section {
+    /// Heading.
+    pub title: &'static str,
+    /// What the items are and where they are written.
+    pub intro: &'static str,
+    /// The items.
+    pub items: Vec<ItemDoc>,
 }
 
-/// One RON item: a node, event, plant, expectation, …
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct ItemDoc {
-    /// Name as written in files (`MoveTo`, `ForceAbove`).
-    pub name: &'static str,
-    /// What it does.
-    pub doc: &'static str,
-    /// How it is written when it is not a struct of named fields (`Serial([...])`), or
-    /// `None` for `Name(field: value, ...)`.
-    pub syntax: Option<&'static str>,
-    /// Its named fields.
-    pub fields: &'static [FieldDoc],
+/// Where a transition can lead.
+pub fn targets() -> Vec<ItemDoc> {
+    vec![
+        ItemDoc::positional(
+            "\"phase\"",
+            "\"name\"",
+            "Enter the phase of that name (in quotes).",
+        ),
+        ItemDoc::positional(
+            "Succeed",
+            "Succeed",
+            "End the phase machine: the task succeeded.",
+        ),
+        ItemDoc::positional("Fail", "Fail", "End the phase machine: the task failed."),
+    ]
 }
 
-/// A spec type documented by [`ron_struct!`](crate::ron_struct).
-pub trait Documented {
-    /// Its documentation.
-    const DOC: ItemDoc;
+/// Every expectation a scenario can check.
+pub fn expectations() -> Vec<ItemDoc> {
+    vec![
+        ItemDoc::positional("Succeeded", "Succeeded", "The task succeeded."),
+        ItemDoc::positional("Failed", "Failed", "The task failed."),
+        ItemDoc::positional(
+            "TimedOut",
+            "TimedOut",
+            "The task was still running when the duration ran out.",
+        ),
+        ItemDoc::positional(
+            "PhaseReached",
+            "PhaseReached(\"name\")",
+            "The named phase was entered.",
+        ),
+        ItemDoc::positional(
+            "FinishedWithin",
+            "FinishedWithin(seconds)",
+            "The run ended within this simulated time, s.",
+        ),
+        ItemDoc::positional(
+            "PeakObjectForceBelow",
+            "PeakObjectForceBelow(newtons)",
+            "The net force the hand applied to the object stayed at or below this, N.",
+        ),
+        ItemDoc::positional(
+            "PeakObjectTorqueBelow",
+            "PeakObjectTorqueBelow(newton_metres)",
+            "The net torque the hand applied to the object stayed at or below this, N·m.",
+        ),
+        ItemDoc::positional(
+            "PeakGraspForceBelow",
+            "PeakGraspForceBelow(newtons)",
+            "The grasp force (mean of both fingers) stayed at or below this, N.",
+        ),
+        FinalGraspForceSpec::DOC,
+        ItemDoc::positional(
+            "ObjectLiftedAbove",
+            "ObjectLiftedAbove(metres)",
+            "The object rose at least this far, m.",
+        ),
+        MetricBandSpec::DOC,
+    ]
 }
 
-/// Declares a RON struct: the type (with rustdoc from the `///` lines), a
-/// `serde::Deserialize` that rejects unknown and duplicate fields and fills defaults,
-/// a [`Check`](crate::check::Check) implementation that checks every number is finite
-/// plus the per-field `#[check(...)]` constraints, and its [`ItemDoc`].
-///
-/// ```ignore
-/// ron_struct! {
-///     /// Moves the tool origin to a point.
-///     MoveToSpec as "MoveTo" {
-///         /// Goal, base frame, m.
-///         target: (f64, f64, f64),
-///         /// Proportional gain, 1/s.
-///         #[check(positive)]
-///         gain: f64 = 1.0,
-///     }
-/// }
-/// ```
-#[macro_export]
-macro_rules! ron_struct {
-    (
-        $(#[doc = $doc:literal])+
-        $name:ident as $ron_name:literal {
-            $(
-                $(#[doc = $fdoc:literal])+
-                $(#[check($chk:expr)])?
-                $field:ident : $ty:ty $(= $default:expr)?
-            ),* $(,)?
-        }
-    ) => {
-        $(#[doc = $doc])+
-        #[derive(Clone, Debug, PartialEq)]
-        pub struct $name {
-            $( $(#[doc = $fdoc])+ pub $field: $ty, )*
-        }
-
-        impl $crate::docs::Documented for $name {
-            const DOC: $crate::docs::ItemDoc = $crate::docs::ItemDoc {
-                name: $ron_name,
-                doc: concat!($($doc, "\n"),+),
-                syntax: None,
-                fields: &[$(
-                    $crate::docs::FieldDoc {
-                        name: stringify!($field),
-                        ty: stringify!($ty),
-                        default: $crate::ron_struct!(@default_text $($default)?),
-                        doc: concat!($($fdoc),+),
-                    },
-                )*],
-            };
-        }
-
-        impl $crate::check::Check for $name {
-            #[allow(unused_variables)]
-            fn check(&self, c: &mut $crate::check::Checker) {
-                $(
-                    c.field(stringify!($field), |c| {
-                        $crate::check::Check::check(&self.$field, c);
-                        $( ($chk)(&self.$field, c); )?
-                    });
-                )*
-            }
-        }
-
-        impl<'de> serde::Deserialize<'de> for $name {
-            fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-                const FIELDS: &[&str] = &[$(stringify!($field)),*];
-                struct Visitor;
-                impl<'de> serde::de::Visitor<'de> for Visitor {
-                    type Value = $name;
-                    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                        write!(f, "{}(...)", $ron_name)
-                    }
-                    #[allow(unused_mut)]
-                    fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<$name, A::Error> {
-                        $( let mut $field: Option<$ty> = None; )*
-                        while let Some($crate::docs::FieldKey(key)) = map.next_key()? {
-                            match key.as_str() {
-                                $(
-                                    stringify!($field) => {
-                                        if $field.is_some() {
-                                            return Err(serde::de::Error::duplicate_field(stringify!($field)));
-                                        }
-                                        $field = Some(map.next_value()?);
-                                    }
-                                )*
-                                other => return Err(serde::de::Error::unknown_field(other, FIELDS)),
-                            }
-                        }
-                        Ok($name {
-                            $( $field: match $field {
-                                Some(v) => v,
-                                None => $crate::ron_struct!(@missing $field $($default)?),
-                            }, )*
-                        })
-                    }
-                }
-                d.deserialize_struct($ron_name, FIELDS, Visitor)
-            }
-        }
-    };
-    (@default_text) => { None };
-    (@default_text $d:expr) => { Some(stringify!($d)) };
-    (@missing $field:ident) => { return Err(serde::de::Error::missing_field(stringify!($field))) };
-    (@missing $field:ident $d:expr) => { $d };
+/// Every metric, and every band a metric can be held to.
+pub fn metrics() -> Vec<ItemDoc> {
+    vec![
+        ItemDoc::positional("EndTime", "EndTime", "Simulated time of the last tick, s."),
+        ItemDoc::positional(
+            "PhaseEntered",
+            "PhaseEntered(\"name\")",
+            "When the named phase was first entered, s.",
+        ),
+        ItemDoc::positional(
+            "PeakObjectForce",
+            "PeakObjectForce",
+            "Peak net force the hand applied to the object, N.",
+        ),
+        ItemDoc::positional(
+            "PeakObjectTorque",
+            "PeakObjectTorque",
+            "Peak net torque the hand applied to the object, N·m.",
+        ),
+        ItemDoc::positional(
+            "PeakGraspForce",
+            "PeakGraspForce",
+            "Peak grasp force (mean of both fingers), N.",
+        ),
+        ItemDoc::positional(
+            "FinalGraspForce",
+            "FinalGraspForce",
+            "Grasp force at the last tick, N.",
+        ),
+        ItemDoc::positional(
+            "ObjectLift",
+            "ObjectLift",
+            "Height the object rose over the run, m.",
+        ),
+        ItemDoc::positional(
+            "FinalObjectYaw",
+            "FinalObjectYaw",
+            "Object yaw at the last tick, degrees.",
+        ),
+        ItemDoc::positional(
+            "TrueForceAtEvent",
+            "TrueForceAtEvent(event kind)",
+            "The true normal contact force on the tick the event first fired, N (Fig 2.8: \
+             force at detection).",
+        ),
+        ItemDoc::positional(
+            "PeakTrueForce",
+            "PeakTrueForce",
+            "Peak true normal contact force, N.",
+        ),
+        ItemDoc {
+            name: "FreeMotionPeak",
+            syntax: Some("FreeMotionPeak(channel: signal, settle: 0.0)"),
+            ..SignalWindowSpec::DOC
+        },
+        ItemDoc {
+            name: "FreeMotionRms",
+            syntax: Some("FreeMotionRms(channel: signal, settle: 0.0)"),
+            doc: "RMS of a signal while nothing is touched: its noise in motion.",
+            ..SignalWindowSpec::DOC
+        },
+        ItemDoc {
+            name: "RestRms",
+            syntax: Some("RestRms(channel: signal, until: 0.05)"),
+            ..RestWindowSpec::DOC
+        },
+        ItemDoc::positional(
+            "ContactPeak",
+            "ContactPeak(signal)",
+            "Peak |signal| while in contact.",
+        ),
+        ItemDoc {
+            name: "SignalToNoise",
+            syntax: Some("SignalToNoise(channel: signal, settle: 0.0)"),
+            doc: "Peak |signal| in contact over its RMS in free motion (Fig 2.10-2.11).",
+            ..SignalWindowSpec::DOC
+        },
+        SaturationSpec::DOC,
+        SlipLeadSpec::DOC,
+        StripPeakSpec::DOC,
+        LocalizationSpec::DOC,
+        ItemDoc::positional(
+            "Ratio",
+            "Ratio(metric, metric)",
+            "The first metric over the second (orderings such as \"centroid error at least 2× \
+             the thresholded one\").",
+        ),
+    ]
 }
 
-/// A struct field name, read as an identifier (what ron hands a struct visitor).
-#[doc(hidden)]
-pub struct FieldKey(pub String);
+/// Every band a metric can be held to.
+pub fn bands() -> Vec<ItemDoc> {
+    vec![
+        ItemDoc::positional("Between", "Between(min, max)", "Band: min ≤ value ≤ max."),
+        ItemDoc::positional("AtMost", "AtMost(max)", "Band: value ≤ max."),
+        ItemDoc::positional("AtLeast", "AtLeast(min)", "Band: value ≥ min."),
+    ]
+}
 
-impl<'de> serde::Deserialize<'de> for FieldKey {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        struct V;
-        impl serde::de::Visitor<'_> for V {
-            type Value = FieldKey;
-            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                f.write_str("a field name")
+/// The recorded signals metrics read.
+pub fn channels() -> Vec<ItemDoc> {
+    vec![
+        ItemDoc::positional("ForceSensor", "ForceSensor", "The finger force sensor, N."),
+        ItemDoc::positional(
+            "Accelerometer",
+            "Accelerometer",
+            "The skin accelerometer, m/s².",
+        ),
+        ItemDoc::positional(
+            "AccelerometerFiltered",
+            "AccelerometerFiltered(corner_hz)",
+            "The skin accelerometer through a 2-pole low pass, Hz.",
+        ),
+        ItemDoc::positional(
+            "StressRate",
+            "StressRate",
+            "The largest |output| of the stress-rate strips, V.",
+        ),
+        ItemDoc::positional(
+            "TrueForce",
+            "TrueForce",
+            "The true normal contact force, N.",
+        ),
+    ]
+}
+
+/// Event kinds, localisation methods and statistics, as metrics name them.
+pub fn metric_words() -> Vec<ItemDoc> {
+    vec![
+        ItemDoc::positional(
+            // Leaked once per `deft list`: the names come from the registry's list.
+            Box::leak(EventKindName::NAMES.join(" | ").into_boxed_str()),
+            "event kind",
+            "An event, by kind.",
+        ),
+        ItemDoc::positional(
+            "Centroid",
+            "Centroid",
+            "Localisation: pressure centroid of the whole array (eq 3.2).",
+        ),
+        ItemDoc::positional(
+            "Thresholded",
+            "Thresholded",
+            "Localisation: centroid of the elements at ≥ 50 % of the maximum.",
+        ),
+        ItemDoc::positional(
+            "Peak",
+            "Peak",
+            "Localisation: quadratic peak interpolation (rows averaged across a line).",
+        ),
+        ItemDoc::positional(
+            "Ics",
+            "Ics",
+            "Localisation: intrinsic contact sensing from the fingertip force/torque (eq 3.7).",
+        ),
+        ItemDoc::positional(
+            "Rms | Peak",
+            "statistic",
+            "Root-mean-square or largest error.",
+        ),
+    ]
+}
+
+/// Every signal contact can be sensed by: `by:` of `Contact` and `BreakContact`,
+/// `contact:` of `Slip`.
+pub fn contact_signals() -> Vec<ItemDoc> {
+    detect::SignalChoice::docs()
+}
+
+/// The file formats themselves.
+pub fn files() -> Vec<ItemDoc> {
+    vec![
+        TaskSpec::DOC,
+        ScenarioSpec::DOC,
+        deft_framework::PhaseForm::<NodeSpec, EventSpec>::DOC,
+        ThesisRowSpec::DOC,
+    ]
+}
+
+/// Everything `deft list` prints, in order.
+pub fn sections() -> Vec<Section> {
+    vec![
+        Section {
+            title: "Files",
+            intro: "A task file holds one Task(...); a scenario file one Scenario(...).",
+            items: files(),
+        },
+        Section {
+            title: "Nodes",
+            intro: "What a task's `root`, a phase's `run`, and a combinator's children can be.",
+            items: NodeSpec::docs(),
+        },
+        Section {
+            title: "Events",
+            intro: "The first element of a transition `(event, target)` in `on:` and `guards:`.",
+            items: EventSpec::docs(),
+        },
+        Section {
+            title: "Contact signals",
+            intro: "What `by:` of Contact and BreakContact, and `contact:` of Slip, can be.",
+            items: contact_signals(),
+        },
+        Section {
+            title: "Targets",
+            intro: "The second element of a transition.",
+            items: targets(),
+        },
+        Section {
+            title: "Plants",
+            intro: "A scenario's `plant:`.",
+            items: PlantChoice::docs(),
+        },
+        Section {
+            title: "Objects and fixtures",
+            intro: "The integrator plant's `object:`; the finger rig's `fixture:` and its motion programs.",
+            items: PlantChoice::parts(),
+        },
+        Section {
+            title: "Expectations",
+            intro: "A scenario's `expect: [...]`, checked by `deft test`.",
+            items: expectations(),
+        },
+        Section {
+            title: "Metrics",
+            intro: "Used by `Metric(...)` expectations and by `Thesis(...)` rows in `reproduces: [...]`.",
+            items: metrics(),
+        },
+        Section {
+            title: "Bands",
+            intro: "Where a metric must land.",
+            items: bands(),
+        },
+        Section {
+            title: "Signals",
+            intro: "The recorded signals metrics read (finger 0).",
+            items: channels(),
+        },
+        Section {
+            title: "Event kinds, localisation methods, statistics",
+            intro: "Words metrics take.",
+            items: metric_words(),
+        },
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde::de::DeserializeOwned;
+
+    /// The variant names serde knows for an enum, from the error for an unknown one.
+    fn variants<T: DeserializeOwned + std::fmt::Debug>() -> Vec<String> {
+        let err = crate::load::ron_options().from_str::<T>("Zzz").unwrap_err();
+        match err.code {
+            ron::Error::NoSuchEnumVariant { expected, .. } => {
+                expected.iter().map(|s| s.to_string()).collect()
             }
-            fn visit_str<E: serde::de::Error>(self, s: &str) -> Result<FieldKey, E> {
-                Ok(FieldKey(s.to_owned()))
-            }
+            other => panic!("expected an unknown-variant error, got {other:?}"),
         }
-        d.deserialize_identifier(V)
+    }
+
+    fn names(items: &[ItemDoc]) -> Vec<String> {
+        items.iter().map(|i| i.name.to_owned()).collect()
+    }
+
+    /// Each form's own name (its `DOC`) is the name the registry lists it under, so a
+    /// file and `deft list` say the same word.
+    #[test]
+    fn every_variant_of_every_format_enum_is_documented_under_its_own_name() {
+        assert_eq!(variants::<NodeSpec>(), names(&NodeSpec::docs()));
+        assert_eq!(variants::<EventSpec>(), names(&EventSpec::docs()));
+        assert_eq!(variants::<EventKindName>(), EventKindName::NAMES);
+        assert_eq!(variants::<PlantChoice>(), names(&PlantChoice::docs()));
+        assert_eq!(PlantChoice::NAMES, names(&PlantChoice::docs()));
+        assert_eq!(variants::<Expectation>(), names(&expectations()));
+        assert_eq!(variants::<MetricSpec>(), names(&metrics()));
+        assert_eq!(variants::<BandSpec>(), names(&bands()));
+        assert_eq!(
+            variants::<crate::measure::signals::Channel>(),
+            names(&channels())
+        );
+        assert_eq!(
+            variants::<detect::SignalChoice>(),
+            names(&contact_signals())
+        );
+        use deft_framework::form::PlantForm;
+        use deft_plants::integrator::{IntegratorForm, ObjectForm};
+        assert_eq!(variants::<ObjectForm>(), names(IntegratorForm::PARTS));
+    }
+
+    /// Every event kind a metric names is the kind its detector raises.
+    #[test]
+    fn event_kinds_are_named_as_their_events() {
+        for name in EventKindName::NAMES {
+            let kind: EventKindName = crate::load::ron_options().from_str(name).unwrap();
+            assert_eq!(kind.kind().name(), *name);
+        }
     }
 }

@@ -2,16 +2,16 @@
 
 use std::time::Instant;
 
-use deft_framework::{EventKind, Metrics, Outcome, RunConfig, Runner, Trace, seconds_to_nanos};
+use deft_framework::form::{NonNegative, Positive};
+use deft_framework::{Metrics, Outcome, RunConfig, Runner, Trace, seconds_to_nanos};
 use serde::Serialize;
 
-use crate::measure::localization::{self, Method, Statistic, Window};
+use crate::format::number;
+use crate::measure::localization::{self, Window};
 use crate::measure::signals::{self, Channel};
 use crate::measure::slip;
 use crate::scenario::LoadedScenario;
-use crate::spec::{
-    BandSpec, ChannelSpec, EventKindSpec, Expectation, MethodSpec, MetricSpec, StatisticSpec,
-};
+use crate::spec::{BandSpec, Expectation, MetricSpec};
 
 /// One expectation, judged.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -141,21 +141,15 @@ pub fn metric(m: &MetricSpec, metrics: &Metrics, trace: &Trace) -> f64 {
         MetricSpec::FinalGraspForce => metrics.final_grasp_force_n,
         MetricSpec::ObjectLift => metrics.object_lift_m,
         MetricSpec::FinalObjectYaw => metrics.final_object_yaw_deg,
-        MetricSpec::TrueForceAtEvent(e) => signals::true_force_at_event(rows, event_kind(*e)),
+        MetricSpec::TrueForceAtEvent(e) => signals::true_force_at_event(rows, e.kind()),
         MetricSpec::PeakTrueForce => signals::contact_peak(rows, Channel::TrueForce),
-        MetricSpec::FreeMotionPeak(w) => {
-            signals::free_motion_peak(rows, channel(w.channel), w.settle)
-        }
-        MetricSpec::FreeMotionRms(w) => {
-            signals::free_motion_rms(rows, channel(w.channel), w.settle)
-        }
-        MetricSpec::RestRms(w) => signals::rest_rms(rows, channel(w.channel), w.until),
-        MetricSpec::ContactPeak(c) => signals::contact_peak(rows, channel(*c)),
-        MetricSpec::SignalToNoise(w) => {
-            signals::signal_to_noise(rows, channel(w.channel), w.settle)
-        }
+        MetricSpec::FreeMotionPeak(w) => signals::free_motion_peak(rows, w.channel, w.settle),
+        MetricSpec::FreeMotionRms(w) => signals::free_motion_rms(rows, w.channel, w.settle),
+        MetricSpec::RestRms(w) => signals::rest_rms(rows, w.channel, w.until),
+        MetricSpec::ContactPeak(c) => signals::contact_peak(rows, *c),
+        MetricSpec::SignalToNoise(w) => signals::signal_to_noise(rows, w.channel, w.settle),
         MetricSpec::SaturatedFraction(s) => {
-            signals::saturated_fraction(rows, channel(s.channel), s.level, s.settle)
+            signals::saturated_fraction(rows, s.channel, s.level, s.settle)
         }
         MetricSpec::SlipLead(s) => {
             slip::best_lead_s(rows, &trace.phase_names, &s.after_phase, s.threshold)
@@ -165,53 +159,20 @@ pub fn metric(m: &MetricSpec, metrics: &Metrics, trace: &Trace) -> f64 {
             slip::strip_peak_v(rows, &trace.phase_names, &s.after_phase, &strips)
         }
         MetricSpec::LocalizationError(s) => {
-            let method = match s.method {
-                MethodSpec::Centroid => Method::Centroid,
-                MethodSpec::Thresholded => Method::Thresholded,
-                MethodSpec::Peak => Method::Peak,
-                MethodSpec::Ics => Method::Ics,
-            };
-            let statistic = match s.statistic {
-                StatisticSpec::Rms => Statistic::Rms,
-                StatisticSpec::Peak => Statistic::Peak,
-            };
             let window = Window {
                 after_s: s.after,
                 min_force_n: s.min_force,
             };
-            localization::error_m(rows, method, statistic, window)
+            localization::error_m(rows, s.method, s.statistic, window)
         }
         MetricSpec::Ratio(a, b) => metric(a, metrics, trace) / metric(b, metrics, trace),
-    }
-}
-
-fn channel(c: ChannelSpec) -> Channel {
-    match c {
-        ChannelSpec::ForceSensor => Channel::ForceSensor,
-        ChannelSpec::Accelerometer => Channel::Accelerometer,
-        ChannelSpec::AccelerometerFiltered(hz) => Channel::AccelerometerFiltered(hz),
-        ChannelSpec::StressRate => Channel::StressRate,
-        ChannelSpec::TrueForce => Channel::TrueForce,
-    }
-}
-
-fn event_kind(e: EventKindSpec) -> EventKind {
-    match e {
-        EventKindSpec::Done => EventKind::Done,
-        EventKindSpec::Contact => EventKind::Contact,
-        EventKindSpec::BreakContact => EventKind::BreakContact,
-        EventKindSpec::Slip => EventKind::Slip,
-        EventKindSpec::ForceAbove => EventKind::ForceAbove,
-        EventKindSpec::After => EventKind::After,
     }
 }
 
 fn judge(e: &Expectation, outcome: Outcome, m: &Metrics, trace: &Trace) -> ExpectationResult {
     let band = |expectation: String, value: f64, unit: &str, band: BandSpec| ExpectationResult {
         expectation,
-        measured: format!("{} {unit}", crate::cli::number(value))
-            .trim_end()
-            .to_owned(),
+        measured: format!("{} {unit}", number(value)).trim_end().to_owned(),
         pass: band.contains(value),
     };
     let outcome_is = |want: &str, pass: bool| ExpectationResult {
@@ -231,25 +192,25 @@ fn judge(e: &Expectation, outcome: Outcome, m: &Metrics, trace: &Trace) -> Expec
                 pass: at.is_some(),
             }
         }
-        Expectation::FinishedWithin(s) => band(
+        Expectation::FinishedWithin(Positive(s)) => band(
             format!("FinishedWithin({s} s)"),
             m.end_time_s,
             "s",
             BandSpec::AtMost(*s),
         ),
-        Expectation::PeakObjectForceBelow(x) => band(
+        Expectation::PeakObjectForceBelow(NonNegative(x)) => band(
             format!("PeakObjectForceBelow({x} N)"),
             m.peak_object_force_n,
             "N",
             BandSpec::AtMost(*x),
         ),
-        Expectation::PeakObjectTorqueBelow(x) => band(
+        Expectation::PeakObjectTorqueBelow(NonNegative(x)) => band(
             format!("PeakObjectTorqueBelow({x} N·m)"),
             m.peak_object_torque_nm,
             "N·m",
             BandSpec::AtMost(*x),
         ),
-        Expectation::PeakGraspForceBelow(x) => band(
+        Expectation::PeakGraspForceBelow(NonNegative(x)) => band(
             format!("PeakGraspForceBelow({x} N)"),
             m.peak_grasp_force_n,
             "N",
@@ -261,7 +222,7 @@ fn judge(e: &Expectation, outcome: Outcome, m: &Metrics, trace: &Trace) -> Expec
             "N",
             BandSpec::Between(s.target - s.tolerance, s.target + s.tolerance),
         ),
-        Expectation::ObjectLiftedAbove(x) => band(
+        Expectation::ObjectLiftedAbove(NonNegative(x)) => band(
             format!("ObjectLiftedAbove({x} m)"),
             m.object_lift_m,
             "m",

@@ -6,36 +6,37 @@ use std::path::Path;
 
 use serde::de::DeserializeOwned;
 
-use crate::check::{Check, Checker};
+use crate::check::Checker;
 use crate::source::{Diagnostic, KindNames, MAX_SOURCE_BYTES, SourceFile, SpanTree, from_source};
 
 /// How deep ron may nest values before it refuses (nodes, phases, tuples and lists all
 /// count); keeps a hostile file from exhausting the stack.
 pub const MAX_RON_DEPTH: usize = 128;
 
-/// The user words for the enums of the formats, for "unknown node `X`" messages.
+/// The user words for the enums of the formats, for "unknown node `X`" messages (an
+/// enum missing here reads "unknown variant `X` of `Enum`").
 pub const KINDS: KindNames<'static> = KindNames::new(&[
     ("NodeSpec", "node"),
     ("EventSpec", "event"),
-    ("ForceSourceSpec", "force source"),
+    ("ForceSourceForm", "force source"),
     ("FingerChoice", "finger"),
     ("SignalChoice", "contact signal"),
     ("StripChoice", "strip set"),
     ("PlantChoice", "plant"),
-    ("ObjectSpec", "object"),
+    ("ObjectForm", "object"),
     ("Expectation", "expectation"),
     ("MetricSpec", "metric"),
     ("BandSpec", "band"),
-    ("ChannelSpec", "signal"),
-    ("EventKindSpec", "event kind"),
-    ("MethodSpec", "localisation method"),
-    ("StatisticSpec", "statistic"),
-    ("FingertipSpec", "fingertip"),
-    ("DriveSpec", "drive"),
-    ("FixtureSpec", "fixture"),
-    ("PinMotionSpec", "pin motion"),
-    ("BoxRollSpec", "roll program"),
-    ("RollProfileSpec", "roll profile"),
+    ("Channel", "signal"),
+    ("EventKindName", "event kind"),
+    ("Method", "localisation method"),
+    ("Statistic", "statistic"),
+    ("FingertipChoice", "fingertip"),
+    ("DriveChoice", "drive"),
+    ("FixtureForm", "fixture"),
+    ("PinMotionForm", "pin motion"),
+    ("BoxRollForm", "roll program"),
+    ("RollProfileChoice", "roll profile"),
 ]);
 
 /// One or more diagnostics: what bad input gets, instead of a panic.
@@ -94,22 +95,15 @@ pub fn ron_options() -> ron::Options {
 }
 
 /// Reads `path` (at most [`MAX_SOURCE_BYTES`]) and parses it.
-pub fn load<T: DeserializeOwned + Check>(path: &Path) -> Result<Parsed<T>, Diagnostics> {
+pub fn load<T: DeserializeOwned>(path: &Path) -> Result<Parsed<T>, Diagnostics> {
     parse(SourceFile::load(path, MAX_SOURCE_BYTES)?)
 }
 
-/// Parses text already read, then checks every value.
-pub fn parse<T: DeserializeOwned + Check>(file: SourceFile) -> Result<Parsed<T>, Diagnostics> {
+/// Parses text already read; every value is checked as it is read.
+pub fn parse<T: DeserializeOwned>(file: SourceFile) -> Result<Parsed<T>, Diagnostics> {
     let spec: T = from_source(&file, &ron_options(), &KINDS)?;
     let spans = SpanTree::parse(&file.text);
-    let parsed = Parsed { spec, file, spans };
-    let mut c = parsed.checker();
-    parsed.spec.check(&mut c);
-    if c.errors.is_empty() {
-        Ok(parsed)
-    } else {
-        Err(Diagnostics(c.errors))
-    }
+    Ok(Parsed { spec, file, spans })
 }
 
 /// What kind of file a text holds, from its top-level name.

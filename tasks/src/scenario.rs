@@ -5,10 +5,9 @@ use std::path::{Path, PathBuf};
 
 use deft_framework::{Node, Plant};
 
-use crate::build::build_task;
+use crate::build::{build_task, build_task_counting};
 use crate::check::Checker;
 use crate::load::{Diagnostics, Parsed, load};
-use crate::plants::build_plant;
 use crate::spec::{ScenarioSpec, TaskSource, TaskSpec};
 
 /// A scenario ready to run.
@@ -27,7 +26,13 @@ pub struct LoadedScenario {
 pub fn load_scenario(path: &Path) -> Result<LoadedScenario, Diagnostics> {
     let parsed: Parsed<ScenarioSpec> = load(path)?;
     let mut c = parsed.checker();
-    let plant = c.field("plant", |c| build_plant(&parsed.spec.plant, c));
+    let plant = c.field("plant", |c| match parsed.spec.plant.build() {
+        Ok(plant) => Some(plant),
+        Err(e) => {
+            c.report(e);
+            None
+        }
+    });
     let mut errors = std::mem::take(&mut c.errors);
     let root = match (&parsed.spec.task, &plant) {
         (_, None) => None,
@@ -77,15 +82,21 @@ pub fn load_scenario(path: &Path) -> Result<LoadedScenario, Diagnostics> {
     }
 }
 
-/// Loads a task file and checks it (against a plant when given).
-pub fn check_task(path: &Path, plant: Option<&dyn Plant>) -> Result<Parsed<TaskSpec>, Diagnostics> {
+/// Loads a task file and checks it (against a plant when given): the task, how many
+/// nodes its tree has, and its root's phase names.
+pub fn check_task(
+    path: &Path,
+    plant: Option<&dyn Plant>,
+) -> Result<(Parsed<TaskSpec>, usize, Vec<String>), Diagnostics> {
     let task: Parsed<TaskSpec> = load(path)?;
     let mut c: Checker = task.checker();
-    build_task(&task.spec, &mut c, plant.map(|p| p.spec()));
+    let (root, nodes) = build_task_counting(&task.spec, &mut c, plant.map(|p| p.spec()));
     let errors = c.errors;
-    if errors.is_empty() {
-        Ok(task)
-    } else {
-        Err(Diagnostics(errors))
+    match root {
+        Some(root) if errors.is_empty() => {
+            let phases = root.phase_names();
+            Ok((task, nodes, phases))
+        }
+        _ => Err(Diagnostics(errors)),
     }
 }

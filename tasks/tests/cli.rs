@@ -421,7 +421,7 @@ fn words(text: &str) -> String {
 fn list_shows_every_node_and_field() {
     let out = deft(&["list"]);
     assert_eq!(out.code, 0);
-    for node in deft_tasks::registry::nodes() {
+    for node in deft_tasks::registry::NodeSpec::docs() {
         assert!(out.stdout.contains(node.name), "{} listed", node.name);
         for f in node.fields {
             assert!(

@@ -7,12 +7,18 @@ use std::path::Path;
 
 use common::*;
 
+use deft_framework::TargetForm;
+use deft_primitives::detect::{FingerChoice, SignalChoice, StripChoice};
+use deft_tasks::docs::contact_signals;
 use deft_tasks::load::{parse, ron_options};
-use deft_tasks::registry::{contact_signals, events};
 use deft_tasks::source::SourceFile;
-use deft_tasks::spec::{
-    EventSpec, FingerChoice, NodeSpec, SignalChoice, StripChoice, TaskSpec, TransitionSpec,
-};
+use deft_tasks::spec::{EventSpec, NodeSpec, TaskSpec};
+
+fn events() -> Vec<deft_framework::form::ItemDoc> {
+    EventSpec::docs()
+}
+
+type TransitionSpec = (EventSpec, TargetForm);
 
 /// A task whose transitions and guards use every new event.
 const EVENTS_TASK: &str = r#"Task(

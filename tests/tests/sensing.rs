@@ -2,7 +2,7 @@
 //! of NUMBERS.md §2 and §3. Each shipped scenario's thesis rows must pass, and the
 //! claims behind them are checked again here directly from the recorded trace.
 
-use deft_framework::{EventKind, Outcome, TraceRow};
+use deft_framework::{Outcome, TraceRow};
 use deft_tasks::evaluate::{RunReport, run};
 use deft_tasks::measure::localization::{Method, Statistic, Window, error_m};
 use deft_tasks::measure::signals::{self, Channel};
@@ -28,7 +28,7 @@ const STRESS_RATE_THRESHOLD_V: f64 = 0.015;
 fn fig_2_8_stress_rate_detects_contact_below_50_mn_and_ignores_acceleration() {
     let r = run_scenario("sensing/contact_detection.scenario.ron");
     let rows = r.trace.rows();
-    let at_detection = signals::true_force_at_event(rows, EventKind::Contact);
+    let at_detection = signals::true_force_at_event(rows, deft_primitives::detect::CONTACT);
     assert!(
         at_detection > 0.0 && at_detection < 0.05,
         "force at detection {at_detection} N"
@@ -71,7 +71,11 @@ fn fig_2_11_unfiltered_stress_rate_beats_the_filtered_accelerometer() {
     let r = run_scenario("sensing/geared_contact_unfiltered.scenario.ron");
     let rows = r.trace.rows();
     let stress = signals::signal_to_noise(rows, Channel::StressRate, 0.1);
-    let accel = signals::signal_to_noise(rows, Channel::AccelerometerFiltered(30.0), 0.1);
+    let accel = signals::signal_to_noise(
+        rows,
+        Channel::AccelerometerFiltered(deft_framework::form::Positive(30.0)),
+        0.1,
+    );
     assert!(
         stress > accel,
         "unfiltered stress rate SNR {stress} vs filtered accelerometer {accel}"

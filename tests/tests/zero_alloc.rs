@@ -2,39 +2,11 @@
 //! watches every `Runner::step` of shipped scenarios (sensing, detectors, phases,
 //! combinators, contact physics, trace recording).
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-
+use deft_framework::testing::{CountingAllocator, count_allocations};
 use deft_framework::{RunConfig, Runner, seconds_to_nanos};
 
-struct Counting;
-
-thread_local! {
-    static COUNTING: Cell<bool> = const { Cell::new(false) };
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-// SAFETY: forwards to the system allocator; only counts, on this thread, while enabled.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        if COUNTING.with(Cell::get) {
-            ALLOCATIONS.with(|a| a.set(a.get() + 1));
-        }
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        if COUNTING.with(Cell::get) {
-            ALLOCATIONS.with(|a| a.set(a.get() + 1));
-        }
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
 #[global_allocator]
-static ALLOCATOR: Counting = Counting;
+static ALLOC: CountingAllocator = CountingAllocator;
 
 /// Allocations over every tick of a shipped scenario after start-up, and the ticks run.
 fn allocations_per_run(file: &str) -> (usize, usize, deft_framework::Outcome) {
@@ -48,17 +20,18 @@ fn allocations_per_run(file: &str) -> (usize, usize, deft_framework::Outcome) {
             seed: 3,
         },
     );
-    ALLOCATIONS.with(|a| a.set(0));
-    COUNTING.with(|c| c.set(true));
-    let mut ticks = 0;
-    let outcome = loop {
-        ticks += 1;
-        if let Some(outcome) = runner.step() {
-            break outcome;
+    // Counted on this thread only, from the first tick: building the runner and the
+    // plant may allocate.
+    let ((outcome, ticks), allocations) = count_allocations(|| {
+        let mut ticks = 0;
+        loop {
+            ticks += 1;
+            if let Some(outcome) = runner.step() {
+                break (outcome, ticks);
+            }
         }
-    };
-    COUNTING.with(|c| c.set(false));
-    (ALLOCATIONS.with(Cell::get), ticks, outcome)
+    });
+    (allocations, ticks, outcome)
 }
 
 #[test]

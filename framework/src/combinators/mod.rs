@@ -1,16 +1,50 @@
-//! The three ways of combining nodes (§4.2.4): in turn, by strict priority, and on
-//! disjoint axes.
+//! The ways of combining nodes, each with its file form: the three of §4.2.4 (in turn,
+//! by strict priority, on disjoint axes) and the recovery combinators behaviour-tree
+//! users expect (`Fallback`, `Retry`, `Timeout`).
 
+mod fallback;
 mod orthogonal;
 mod prioritized;
+mod retry;
 mod serial;
+mod timeout;
 
-pub use orthogonal::{Orthogonal, OverlapError};
-pub use prioritized::{Prioritized, combine_prioritized};
-pub use serial::Serial;
+pub use fallback::{Fallback, FallbackForm};
+pub use orthogonal::{Orthogonal, OrthogonalForm, OverlapError};
+pub use prioritized::{Prioritized, PrioritizedForm, combine_prioritized};
+pub use retry::{Retry, RetryForm};
+pub use serial::{Serial, SerialForm};
+pub use timeout::{Timeout, TimeoutForm};
 
+use crate::form::{Builder, FormError, Seg, Vocabulary};
 use crate::needs::Needs;
 use crate::node::{Node, Status, TickContext};
+
+/// Builds the children of a list combinator written `name([child, ...])` (child `i` is
+/// at `[0, i]` of the form's value), reporting every child's errors, and an empty list
+/// as an error at the combinator: a combination of nothing has nothing to do, and is
+/// more likely an unfinished edit than a wish. `None` if anything failed.
+fn build_children<V: Vocabulary>(
+    name: &str,
+    children: &[V::Node],
+    b: &mut dyn Builder<V>,
+) -> Option<Vec<Box<dyn Node>>> {
+    if children.is_empty() {
+        b.error(
+            FormError::new(format!("`{name}` needs at least one child")).with_help(format!(
+                "write the nodes it combines inside the brackets: `{name}([MoveTo(...), ...])`"
+            )),
+        );
+        return None;
+    }
+    // Every child is built (no short cut), so that all their errors are reported.
+    let built: Vec<Option<Box<dyn Node>>> = children
+        .iter()
+        .enumerate()
+        .map(|(i, child)| b.node(&[Seg::Index(0), Seg::Index(i)], child))
+        .collect();
+    built.into_iter().collect()
+}
 
 /// Status of a parallel combination: failed if any child failed, done when every child
 /// is done, running otherwise. Consumes the whole iterator, so every child is ticked

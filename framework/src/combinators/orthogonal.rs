@@ -3,6 +3,7 @@
 
 use crate::axes::AxisSet;
 use crate::effort::Effort;
+use crate::form::{Builder, Documented, FormError, FormValue, ItemDoc, NodeForm, Seg, Vocabulary};
 use crate::needs::Needs;
 use crate::node::{Node, Status, TickContext};
 
@@ -65,4 +66,50 @@ impl Node for Orthogonal {
     fn halt(&mut self, ctx: &TickContext) {
         super::halt_all(&mut self.children, ctx);
     }
+}
+
+/// The file form of [`Orthogonal`]: `Orthogonal([node, ...])`.
+#[derive(Clone, Debug, PartialEq, serde::Deserialize)]
+#[serde(transparent)]
+pub struct OrthogonalForm<N>(pub Vec<N>);
+
+impl<N> Documented for OrthogonalForm<N> {
+    const DOC: ItemDoc = ItemDoc::positional(
+        "Orthogonal",
+        "Orthogonal([node, ...])",
+        "Children on disjoint axes, all active at once; overlapping axes are an error at load. \
+         Done when all children are done.",
+    );
+}
+
+impl<N> FormValue for OrthogonalForm<N> {}
+
+impl<V: Vocabulary> NodeForm<V> for OrthogonalForm<V::Node> {
+    fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {
+        let children = super::build_children("Orthogonal", &self.0, b)?;
+        match Orthogonal::new(children) {
+            Ok(node) => Some(Box::new(node)),
+            Err(overlap) => {
+                b.error(overlap_error(&overlap));
+                None
+            }
+        }
+    }
+}
+
+/// The overlap as a form error: at the later child, pointing back at the earlier one.
+fn overlap_error(o: &OverlapError) -> FormError {
+    let child = |i| [Seg::Index(0), Seg::Index(i)];
+    let axes = o.axes.names();
+    FormError::new(format!(
+        "orthogonal overlap: children {} and {} of Orthogonal both command {axes}",
+        o.first, o.second
+    ))
+    .with_help(
+        "Orthogonal children must own disjoint axes; to let one act only where the other \
+         does not, use Prioritized",
+    )
+    .at(&child(o.second))
+    .also_at(&child(o.first), format!("this child commands {axes}"))
+    .also_at(&child(o.second), "and so does this one")
 }

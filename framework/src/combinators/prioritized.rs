@@ -2,6 +2,7 @@
 
 use crate::command::AxisVector;
 use crate::effort::Effort;
+use crate::form::{Builder, Documented, FormValue, ItemDoc, NodeForm, Vocabulary};
 use crate::linalg::{NullSpace, TaskSolve};
 use crate::needs::Needs;
 use crate::node::{Node, Status, TickContext};
@@ -98,5 +99,28 @@ impl Node for Prioritized {
 
     fn halt(&mut self, ctx: &TickContext) {
         super::halt_all(&mut self.children, ctx);
+    }
+}
+
+/// The file form of [`Prioritized`]: `Prioritized([highest, ..., lowest])`.
+#[derive(Clone, Debug, PartialEq, serde::Deserialize)]
+#[serde(transparent)]
+pub struct PrioritizedForm<N>(pub Vec<N>);
+
+impl<N> Documented for PrioritizedForm<N> {
+    const DOC: ItemDoc = ItemDoc::positional(
+        "Prioritized",
+        "Prioritized([highest, ..., lowest])",
+        "Strict priority (eq 4.7): each child acts only in the null space of all children above it, \
+         with a damped pseudo-inverse near singularities. Done when all children are done.",
+    );
+}
+
+impl<N> FormValue for PrioritizedForm<N> {}
+
+impl<V: Vocabulary> NodeForm<V> for PrioritizedForm<V::Node> {
+    fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {
+        let children = super::build_children("Prioritized", &self.0, b)?;
+        Some(Box::new(Prioritized::new(children)))
     }
 }

@@ -1,6 +1,7 @@
 //! `Serial`: children in turn, each until it succeeds ("vision then touch", §4.2.4).
 
 use crate::effort::Effort;
+use crate::form::{Builder, Documented, FormValue, ItemDoc, NodeForm, Vocabulary};
 use crate::needs::Needs;
 use crate::node::{Node, Status, TickContext};
 
@@ -67,5 +68,28 @@ impl Node for Serial {
         if let Some(active) = self.children.get_mut(self.active) {
             active.halt(ctx);
         }
+    }
+}
+
+/// The file form of [`Serial`]: `Serial([node, ...])`.
+#[derive(Clone, Debug, PartialEq, serde::Deserialize)]
+#[serde(transparent)]
+pub struct SerialForm<N>(pub Vec<N>);
+
+impl<N> Documented for SerialForm<N> {
+    const DOC: ItemDoc = ItemDoc::positional(
+        "Serial",
+        "Serial([node, ...])",
+        "Runs its children one after another, each until it is done (\"vision then touch\", §4.2.4). \
+         A child that is done hands over in the same tick; the last one keeps holding its goal.",
+    );
+}
+
+impl<N> FormValue for SerialForm<N> {}
+
+impl<V: Vocabulary> NodeForm<V> for SerialForm<V::Node> {
+    fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {
+        let children = super::build_children("Serial", &self.0, b)?;
+        Some(Box::new(Serial::new(children)))
     }
 }

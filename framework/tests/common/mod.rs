@@ -1,4 +1,4 @@
-//! Test-local helpers shared by the framework's integration tests: deterministic random
+//! Test-local helpers shared by the framework's integration tests: seeded random
 //! numbers, a scriptable probe node that records its life cycle, and a tiny noisy
 //! plant. Each test crate uses a different subset.
 #![allow(dead_code)]
@@ -11,34 +11,29 @@ use deft_framework::{
     SensorKind, SensorSpec, Stamped, Status, TickContext, ToolState, Wrench, nanos_to_seconds,
 };
 use nalgebra::{Isometry3, Vector3};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
 
 /// One millisecond in nanoseconds.
 pub const MS: Nanos = 1_000_000;
 
-/// A 64-bit linear congruential generator (Knuth's MMIX constants).
-pub struct Lcg(u64);
+/// Seeded random numbers for randomised tests: the workspace's generator (ChaCha8,
+/// as the plants' sensor noise uses), so a failure reproduces from its seed.
+pub struct TestRng(ChaCha8Rng);
 
-impl Lcg {
+impl TestRng {
     pub fn new(seed: u64) -> Self {
-        Lcg(seed ^ 0x9e37_79b9_7f4a_7c15)
-    }
-
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        self.0
+        TestRng(ChaCha8Rng::seed_from_u64(seed))
     }
 
     /// Uniform in [-1, 1).
     pub fn uniform(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        self.0.random_range(-1.0..1.0)
     }
 
     /// Uniform integer in `lo..=hi`.
     pub fn range(&mut self, lo: usize, hi: usize) -> usize {
-        lo + (self.next_u64() >> 33) as usize % (hi - lo + 1)
+        self.0.random_range(lo..=hi)
     }
 
     /// A dense row over the command space with entries uniform in [-1, 1).
@@ -52,29 +47,6 @@ impl Lcg {
 
     pub fn values(&mut self, k: usize) -> Vec<f64> {
         (0..k).map(|_| self.uniform()).collect()
-    }
-}
-
-/// splitmix64 (Steele, Lea, Flood 2014): the plant's noise source.
-#[derive(Clone, Copy, Debug)]
-pub struct SplitMix64(u64);
-
-impl SplitMix64 {
-    pub fn new(seed: u64) -> Self {
-        SplitMix64(seed)
-    }
-
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [-1, 1).
-    pub fn uniform(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 52) as f64 - 1.0
     }
 }
 
@@ -248,7 +220,7 @@ impl Node for Probe {
 }
 
 /// A one-axis plant: the true tool x integrates the commanded `vx` at a 1 ms physics
-/// step; the sensed tool x carries uniform noise of ±`noise_m` drawn from a splitmix64
+/// step; the sensed tool x carries uniform noise of ±`noise_m` drawn from a [`TestRng`]
 /// seeded by `reset`, sampled once per control period with no latency. It also senses a
 /// (zero) wrist wrench and a scripted normal force on both fingers, so every trace
 /// column is finite.
@@ -258,7 +230,7 @@ pub struct NoisyIntegrator {
     finger_force: fn(Nanos) -> f64,
     x: f64,
     t: Nanos,
-    rng: SplitMix64,
+    rng: TestRng,
     tool: SampledChannel<ToolState>,
 }
 
@@ -291,7 +263,7 @@ impl NoisyIntegrator {
             finger_force: |_| 0.0,
             x: 0.0,
             t: 0,
-            rng: SplitMix64::new(0),
+            rng: TestRng::new(0),
             tool: SampledChannel::new(rate),
         }
     }
@@ -324,7 +296,7 @@ impl Plant for NoisyIntegrator {
     fn reset(&mut self, seed: u64) {
         self.x = 0.0;
         self.t = 0;
-        self.rng = SplitMix64::new(seed);
+        self.rng = TestRng::new(seed);
         self.tool.reset();
         self.sample();
     }

@@ -25,15 +25,21 @@
 //! - **Truth**: box pose, the true normal force per pad, and the net force and torque
 //!   (about the box centre) the pads exert on the box: the normal forces plus, while the
 //!   box is held off the table, the friction carrying its weight.
+//! - **File form** ([`IntegratorForm`], `Integrator(...)` in a scenario): the fields a
+//!   scenario sets, mapped onto an [`IntegratorConfig`]; a world whose jaws would start
+//!   inside the box is rejected there, at `opening`.
 
 mod config;
 mod contact;
+mod form;
 mod grasp;
 mod kinematics;
 mod plant;
 mod sensors;
+mod start;
 mod validate;
 
 pub use config::{BoxConfig, FingerForceSensorConfig, IntegratorConfig, ToolPoseSensorConfig};
+pub use form::{BoxForm, IntegratorForm, ObjectForm};
 pub use plant::IntegratorPlant;
 pub use validate::IntegratorConfigError;

@@ -87,9 +87,16 @@
 //!
 //! Each sensor draws its noise from its own stream of the run seed (the streams in the
 //! sensor configs are overwritten), and stepping and sensing allocate nothing.
+//!
+//! # File form
+//!
+//! [`FingerRigForm`] (`FingerRig(...)` in a scenario) is the part a scenario sets: the
+//! fingertip, the drive, a [`FixtureForm`] in degrees and seconds, the stage's limits and
+//! rates, mapped onto a [`FingerRigConfig`].
 
 mod config;
 mod fixture;
+mod form;
 mod plant;
 mod stage;
 mod tip;
@@ -98,6 +105,10 @@ mod validate;
 pub use config::{
     BoxFixture, BoxRoll, FingerRigConfig, Fingertip, Fixture, PinFixture, PinMotion, PlateFixture,
     RollProfile, SlideFixture, StageConfig, StageDrive, StressRateTipConfig, TactileTipConfig,
+};
+pub use form::{
+    BoxRollForm, DriveChoice, FingerRigForm, FingertipChoice, FixtureForm, HeldBoxForm, PinForm,
+    PinMotionForm, PlateForm, RollForm, RollProfileChoice, RotateForm, SlideForm,
 };
 pub use plant::FingerRig;
 pub use validate::FingerRigConfigError;

@@ -40,6 +40,7 @@ use deft_framework::{
     Nanos, PlanarWrench, SampleRate, SampledChannel, SensorKind, SensorSpec, Stamped,
 };
 
+use crate::config_check::{InvalidField, non_negative, positive, rate, reject};
 use crate::noise::{NoiseSource, quantise};
 
 /// The calibration matrix printed in §3.3.2: strain volts to (f_x N, f_y N, m N·cm).
@@ -339,42 +340,35 @@ fn wrench_of(f: &Vector3<f64>) -> PlanarWrench {
     }
 }
 
+impl From<InvalidField> for FingertipForceSensorError {
+    fn from(e: InvalidField) -> Self {
+        FingertipForceSensorError::Invalid {
+            field: e.field,
+            value: e.value,
+            requirement: e.requirement,
+        }
+    }
+}
+
 fn validate(c: &FingertipForceSensorConfig) -> Result<(), FingertipForceSensorError> {
-    let reject = |field, value: String, requirement| {
-        Err(FingertipForceSensorError::Invalid {
-            field,
-            value,
-            requirement,
-        })
-    };
-    let scalar = |field, v: f64, strict: bool| match (v.is_finite(), strict) {
-        (false, _) => reject(field, format!("{v:?}"), "must be finite"),
-        (true, true) if v <= 0.0 => reject(field, format!("{v:?}"), "must be positive"),
-        (true, false) if v < 0.0 => reject(field, format!("{v:?}"), "must not be negative"),
-        _ => Ok(()),
-    };
-    scalar("tip_mass_kg", c.tip_mass_kg, false)?;
-    scalar("tip_radius_m", c.tip_radius_m, true)?;
-    scalar(
-        "calibration_moment_unit_m",
-        c.calibration_moment_unit_m,
-        true,
-    )?;
-    scalar("strain_noise_sigma_v", c.strain_noise_sigma_v, false)?;
-    scalar("adc_resolution_v", c.adc_resolution_v, false)?;
+    Ok(check_fields(c)?)
+}
+
+fn check_fields(c: &FingertipForceSensorConfig) -> Result<(), InvalidField> {
+    non_negative("tip_mass_kg", c.tip_mass_kg)?;
+    positive("tip_radius_m", c.tip_radius_m)?;
+    positive("calibration_moment_unit_m", c.calibration_moment_unit_m)?;
+    non_negative("strain_noise_sigma_v", c.strain_noise_sigma_v)?;
+    non_negative("adc_resolution_v", c.adc_resolution_v)?;
     if !c.tip_centre_of_mass_m.iter().all(|v| v.is_finite()) {
-        return reject(
+        reject(
             "tip_centre_of_mass_m",
-            format!("{:?}", c.tip_centre_of_mass_m),
+            c.tip_centre_of_mass_m,
             "must be finite",
-        );
+        )?;
     }
     if !c.calibration.iter().flatten().all(|v| v.is_finite()) {
-        return reject(
-            "calibration",
-            format!("{:?}", c.calibration),
-            "must be finite",
-        );
+        reject("calibration", c.calibration, "must be finite")?;
     }
     if !c
         .calibration_error_rel
@@ -382,20 +376,13 @@ fn validate(c: &FingertipForceSensorConfig) -> Result<(), FingertipForceSensorEr
         .flatten()
         .all(|v| v.is_finite() && *v > -1.0)
     {
-        return reject(
+        reject(
             "calibration_error_rel",
-            format!("{:?}", c.calibration_error_rel),
+            c.calibration_error_rel,
             "must be finite and above −1",
-        );
+        )?;
     }
-    if c.rate.period_ns == 0 {
-        return reject(
-            "rate",
-            format!("{:?}", c.rate),
-            "must have a positive period_ns",
-        );
-    }
-    Ok(())
+    rate("rate", c.rate)
 }
 
 #[cfg(test)]

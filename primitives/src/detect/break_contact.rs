@@ -1,8 +1,65 @@
 //! `BreakContact`: a finger that was touching let go (§2.3, Fig 2.16's release).
 
+use deft_framework::form::check::duration;
+use deft_framework::form::{Builder, EventForm, FormError, Vocabulary};
 use deft_framework::{AxisSet, Detector, EventKind, Needs, Status, TickContext};
 
-use super::{ContactSignal, ContactTracker, Debounce, Fingers};
+use super::FingerChoice::{self, Any};
+use super::debounce::debounce_samples;
+use super::signal::one_wrist_channel;
+use super::{ContactSignal, ContactTracker, Debounce, Fingers, SignalChoice};
+
+/// The kind of event [`BreakContact`] raises: a watched finger let go after having
+/// been in contact.
+pub const BREAK_CONTACT: EventKind = EventKind::new("BreakContact");
+
+deft_framework::form! {
+    /// Fires while the watched finger(s) are out of contact after having been in
+    /// contact since the phase was entered: by a force, the force falling to the
+    /// threshold or below; by stress rate, the unloading transient (a strip falling
+    /// past −threshold with none rising) after the loading one. A finger that never
+    /// touched has nothing to break.
+    BreakContactForm as "BreakContact" {
+        /// Which finger: `Any` (either lets go), `Both` (both have let go), or
+        /// `Finger(0)` / `Finger(1)`. `Any` with `WristForce`.
+        finger: FingerChoice = Any,
+        /// How contact is sensed, with its threshold (see Contact signals), as in
+        /// `Contact`.
+        by: SignalChoice,
+        /// Consecutive fresh sensor samples the condition must hold on before the
+        /// event (1: the first sample). Held samples do not count.
+        #[check(debounce_samples)]
+        debounce: u64 = 1,
+        /// Least time from the first to the latest of those samples, s.
+        #[check(duration)]
+        hold: f64 = 0.0,
+        /// Treat the fingers as in contact when the phase is entered: for a phase
+        /// entered holding an object, whose contact a stress-rate sensor saw in an
+        /// earlier phase and cannot see now.
+        assume_contact: bool = false,
+    }
+}
+
+impl BreakContactForm {
+    /// The detector the form describes, or what is wrong with it (at its field).
+    pub fn detector(&self) -> Result<BreakContact, FormError> {
+        one_wrist_channel(self.finger, &self.by)?;
+        Ok(BreakContact::new(
+            self.finger.into(),
+            (&self.by).into(),
+            Debounce::from_form(self.debounce, self.hold)?,
+        )
+        .assuming_contact(self.assume_contact))
+    }
+}
+
+impl<V: Vocabulary> EventForm<V> for BreakContactForm {
+    const KIND: EventKind = BREAK_CONTACT;
+
+    fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Detector>> {
+        super::form::boxed(self.detector(), b)
+    }
+}
 
 /// Fires while the watched fingers are out of contact *after having been in contact*
 /// since the phase was entered: a finger that never touched has nothing to break.
@@ -44,7 +101,7 @@ impl BreakContact {
 
 impl Detector for BreakContact {
     fn kind(&self) -> EventKind {
-        EventKind::BreakContact
+        BREAK_CONTACT
     }
 
     fn needs(&self) -> Needs {
@@ -178,6 +235,53 @@ mod tests {
         assert_eq!(
             first(&run_detector(&mut assuming, PERIOD_NS, 10, script)),
             Some(5)
+        );
+    }
+
+    #[test]
+    fn the_form_fills_its_defaults_and_builds_the_detector() {
+        use crate::form_testing::{NoVocabulary, build_detector, read};
+        use deft_framework::form::Documented;
+        let form: BreakContactForm = read("BreakContact(by: TactileSum())").unwrap();
+        assert_eq!(
+            (form.finger, form.debounce, form.hold, form.assume_contact),
+            (Any, 1, 0.0, false)
+        );
+        let d = form.detector().unwrap();
+        assert_eq!(d.fingers, Fingers::Any);
+        assert!(!d.tracker.assumes_contact());
+        let form: BreakContactForm = read(
+            "BreakContact(finger: Both, by: StressRate(threshold: 0.02), debounce: 3, \
+             assume_contact: true)",
+        )
+        .unwrap();
+        let d = form.detector().unwrap();
+        assert_eq!(d.fingers, Fingers::Both);
+        assert_eq!(
+            d.tracker.signal(),
+            ContactSignal::StressRate { threshold_v: 0.02 }
+        );
+        assert_eq!(d.tracker.debounce(), Debounce::samples(3));
+        assert!(d.tracker.assumes_contact());
+        let built = build_detector(&form);
+        assert_eq!(built.kind(), BREAK_CONTACT);
+        let kind = <BreakContactForm as EventForm<NoVocabulary>>::KIND;
+        assert_eq!(kind.name(), BreakContactForm::DOC.name);
+    }
+
+    #[test]
+    fn the_wrist_is_one_channel_so_the_finger_is_any() {
+        use crate::form_testing::{build_errors, read};
+        use deft_framework::form::Seg;
+        let form: BreakContactForm =
+            read("BreakContact(finger: Finger(0), by: WristForce(threshold: 1.0))").unwrap();
+        let errors = build_errors(&form);
+        assert_eq!(errors.len(), 1);
+        assert_eq!(errors[0].at, [Seg::Field("finger")]);
+        assert!(
+            errors[0]
+                .message
+                .starts_with("the wrist force is one channel")
         );
     }
 }

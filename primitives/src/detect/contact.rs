@@ -1,8 +1,64 @@
 //! `Contact`: a finger touched something (§2.3).
 
+use deft_framework::form::check::duration;
+use deft_framework::form::{Builder, EventForm, FormError, Vocabulary};
 use deft_framework::{AxisSet, Detector, EventKind, Needs, Status, TickContext};
 
-use super::{ContactSignal, ContactTracker, Debounce, Fingers};
+use super::FingerChoice::{self, Any};
+use super::debounce::debounce_samples;
+use super::signal::one_wrist_channel;
+use super::{ContactSignal, ContactTracker, Debounce, Fingers, SignalChoice};
+
+/// The kind of event [`Contact`] raises: a watched finger is in contact.
+pub const CONTACT: EventKind = EventKind::new("Contact");
+
+deft_framework::form! {
+    /// Fires while the watched finger(s) are in contact, sensed `by` one signal (§2.3):
+    /// from the sample on which the signal says "touching" (after the debounce) until
+    /// it says "free" again. By a force the contact is its force above the threshold;
+    /// by stress rate it is made by a strip rising past +threshold (the loading
+    /// transient) and held until a falling one, as that sensor has no DC response. The
+    /// detector starts afresh on phase entry: a contact already standing is seen on
+    /// the first fresh sample by a force, but not by stress rate.
+    ContactForm as "Contact" {
+        /// Which finger: `Any` (either), `Both` (both at once), or `Finger(0)` (the
+        /// +y finger) / `Finger(1)` (the −y finger). `Any` with `WristForce`.
+        finger: FingerChoice = Any,
+        /// How contact is sensed, with its threshold (see Contact signals):
+        /// `StressRate(threshold: V)`, `TactileSum(threshold: N)`,
+        /// `FingerForce(threshold: N)`, `FingertipForce(threshold: N)` or
+        /// `WristForce(threshold: N)`.
+        by: SignalChoice,
+        /// Consecutive fresh sensor samples the condition must hold on before the
+        /// event (1: the first sample past the threshold; 2 ignores a one-sample spike).
+        /// Held samples do not count.
+        #[check(debounce_samples)]
+        debounce: u64 = 1,
+        /// Least time from the first to the latest of those samples, s.
+        #[check(duration)]
+        hold: f64 = 0.0,
+    }
+}
+
+impl ContactForm {
+    /// The detector the form describes, or what is wrong with it (at its field).
+    pub fn detector(&self) -> Result<Contact, FormError> {
+        one_wrist_channel(self.finger, &self.by)?;
+        Ok(Contact::new(
+            self.finger.into(),
+            (&self.by).into(),
+            Debounce::from_form(self.debounce, self.hold)?,
+        ))
+    }
+}
+
+impl<V: Vocabulary> EventForm<V> for ContactForm {
+    const KIND: EventKind = CONTACT;
+
+    fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Detector>> {
+        super::form::boxed(self.detector(), b)
+    }
+}
 
 /// Fires while the watched fingers are in contact, as a [`ContactTracker`] of one
 /// signal decides it: from the tick the (debounced) signal says "touching" for
@@ -38,7 +94,7 @@ impl Contact {
 
 impl Detector for Contact {
     fn kind(&self) -> EventKind {
-        EventKind::Contact
+        CONTACT
     }
 
     fn needs(&self) -> Needs {
@@ -246,5 +302,79 @@ mod tests {
             RUNNING
         });
         assert_eq!(first(&after), None);
+    }
+
+    #[test]
+    fn the_form_fills_its_defaults_and_builds_the_detector() {
+        use crate::form_testing::{NoVocabulary, build_detector, read};
+        use deft_framework::form::Documented;
+        let form: ContactForm = read("Contact(by: FingerForce(threshold: 0.1))").unwrap();
+        assert_eq!((form.finger, form.debounce, form.hold), (Any, 1, 0.0));
+        let d = form.detector().unwrap();
+        assert_eq!(d.fingers, Fingers::Any);
+        assert_eq!(d.tracker().signal(), force(0.1));
+        assert_eq!(d.tracker().debounce(), Debounce::NONE);
+        let form: ContactForm =
+            read("Contact(finger: Finger(1), by: StressRate(), debounce: 2, hold: 0.004)").unwrap();
+        let d = form.detector().unwrap();
+        assert_eq!(d.fingers, Fingers::Finger(1));
+        assert_eq!(
+            d.tracker().signal(),
+            ContactSignal::StressRate { threshold_v: 0.015 }
+        );
+        let debounce = Debounce {
+            samples: 2,
+            hold_ns: 4_000_000,
+        };
+        assert_eq!(d.tracker().debounce(), debounce);
+        let built = build_detector(&form);
+        assert_eq!(built.kind(), CONTACT);
+        assert_eq!(built.needs(), d.needs());
+        let kind = <ContactForm as EventForm<NoVocabulary>>::KIND;
+        assert_eq!(kind.name(), ContactForm::DOC.name);
+    }
+
+    #[test]
+    fn range_errors_are_at_their_values() {
+        use crate::form_testing::{col, read_error};
+        let text = "Contact(by: FingerForce(), debounce: 0)";
+        let (message, at) = read_error::<ContactForm>(text);
+        assert_eq!(
+            message,
+            "`debounce` must be at least 1\n= help: 1 fires on the first fresh sample past the threshold"
+        );
+        assert_eq!(at, col(text, "debounce"));
+        let text = "Contact(by: FingerForce(), hold: 4000.0)";
+        let (message, at) = read_error::<ContactForm>(text);
+        assert_eq!(message, "`hold` must be at most 3600, got 4000");
+        assert_eq!(at, col(text, "hold"));
+        let text = "Contact(by: FingerForce(), hold: -1.0)";
+        assert_eq!(
+            read_error::<ContactForm>(text).0,
+            "`hold` must not be negative, got -1"
+        );
+    }
+
+    #[test]
+    fn the_wrist_is_one_channel_so_the_finger_is_any() {
+        use crate::form_testing::{build_errors, read};
+        use deft_framework::form::Seg;
+        let ok: ContactForm = read("Contact(by: WristForce())").unwrap();
+        assert_eq!(
+            ok.detector().unwrap().tracker().signal(),
+            ContactSignal::WristForce { threshold_n: 0.5 }
+        );
+        let form: ContactForm = read("Contact(finger: Both, by: WristForce())").unwrap();
+        let errors = build_errors(&form);
+        assert_eq!(errors.len(), 1);
+        assert_eq!(errors[0].at, [Seg::Field("finger")]);
+        assert_eq!(
+            errors[0].message,
+            "the wrist force is one channel for the whole hand: it cannot tell the fingers apart"
+        );
+        assert_eq!(
+            errors[0].help.as_deref(),
+            Some("write `finger: Any` (or leave it out) with `WristForce`")
+        );
     }
 }

@@ -1,6 +1,7 @@
 //! Debouncing over fresh samples: a condition must persist before a detector acts.
 
 use deft_framework::Nanos;
+use deft_framework::form::{FormError, Seg};
 
 /// How long a condition must persist before a detector acts on it: on `samples`
 /// consecutive fresh samples, *and* from the first of them to the latest for at least
@@ -36,6 +37,38 @@ impl Debounce {
 impl Default for Debounce {
     fn default() -> Self {
         Debounce::NONE
+    }
+}
+
+impl Debounce {
+    /// The debounce a detector's form writes: `debounce` samples and `hold` seconds, or
+    /// the field that does not fit (at it, relative to the form).
+    pub fn from_form(samples: u64, hold_s: f64) -> Result<Debounce, FormError> {
+        let Ok(samples) = u32::try_from(samples) else {
+            return Err(
+                FormError::new(format!("`debounce` is too large: {samples}"))
+                    .at(&[Seg::Field("debounce")]),
+            );
+        };
+        Ok(Debounce {
+            samples,
+            hold_ns: super::form::nanos("hold", hold_s)?,
+        })
+    }
+}
+
+/// `#[check(debounce_samples)]`: at least one sample, and not absurdly many.
+pub(super) fn debounce_samples(name: &'static str, n: &u64) -> Result<(), FormError> {
+    const MAX: u64 = 100_000;
+    if *n == 0 {
+        Err(FormError::new(format!("`{name}` must be at least 1"))
+            .with_help("1 fires on the first fresh sample past the threshold"))
+    } else if *n > MAX {
+        Err(FormError::new(format!(
+            "`{name}` must be at most {MAX}, got {n}"
+        )))
+    } else {
+        Ok(())
     }
 }
 
@@ -92,5 +125,22 @@ mod tests {
     fn zero_samples_acts_as_one() {
         let mut c = DebounceCounter::default();
         assert!(c.feed(Debounce::samples(0), true, 0));
+    }
+
+    #[test]
+    fn from_a_form_in_samples_and_seconds() {
+        let d = Debounce::from_form(3, 0.0125).unwrap();
+        assert_eq!((d.samples, d.hold_ns), (3, 12_500_000));
+        let e = Debounce::from_form(u64::MAX, 0.0).unwrap_err();
+        assert_eq!(e.at, [Seg::Field("debounce")]);
+        let e = Debounce::from_form(1, 1e300).unwrap_err();
+        assert_eq!(e.at, [Seg::Field("hold")]);
+        assert_eq!(
+            e.message,
+            "`hold` is out of range: 1e300 s does not fit the nanosecond clock"
+        );
+        assert!(debounce_samples("debounce", &0).is_err());
+        assert!(debounce_samples("debounce", &100_001).is_err());
+        assert!(debounce_samples("debounce", &100_000).is_ok());
     }
 }

@@ -1,6 +1,9 @@
-//! Which fingers a detector watches.
+//! Which fingers a detector watches, and how a file chooses them.
 
 use deft_framework::N_FINGERS;
+use deft_framework::form::FormError;
+use deft_framework::form::check::index_below;
+use serde::{Deserialize, Deserializer};
 
 /// Which fingers a detector watches.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -30,6 +33,60 @@ impl Fingers {
     }
 }
 
+/// Which fingers a contact or slip event watches, as a file writes it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FingerChoice {
+    /// Either finger.
+    Any,
+    /// Both fingers at once.
+    Both,
+    /// One finger (0: the +y finger, 1: the −y finger).
+    Finger(u8),
+}
+
+deft_framework::form_value!(FingerChoice);
+
+impl From<FingerChoice> for Fingers {
+    fn from(choice: FingerChoice) -> Fingers {
+        match choice {
+            FingerChoice::Any => Fingers::Any,
+            FingerChoice::Both => Fingers::Both,
+            FingerChoice::Finger(i) => Fingers::Finger(usize::from(i)),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for FingerChoice {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        /// The choice as written, under the same name (ron's messages name the enum),
+        /// with the finger index checked as it is read, so that an error points at it.
+        #[derive(Deserialize)]
+        #[serde(rename = "FingerChoice")]
+        enum Written {
+            Any,
+            Both,
+            Finger(FingerIndex),
+        }
+        Ok(match Written::deserialize(d)? {
+            Written::Any => FingerChoice::Any,
+            Written::Both => FingerChoice::Both,
+            Written::Finger(FingerIndex(i)) => FingerChoice::Finger(i),
+        })
+    }
+}
+
+/// A finger's index, checked to name a finger as it is read.
+struct FingerIndex(u8);
+
+impl<'de> Deserialize<'de> for FingerIndex {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let i = u8::deserialize(d)?;
+        index_below(N_FINGERS, "finger", "fingers are 0 and 1")("finger", &i)
+            .map_err(FormError::into_de)?;
+        Ok(FingerIndex(i))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -47,5 +104,20 @@ mod tests {
             Fingers::Finger(1).holds(1, |i| i == 0),
             "one channel for all"
         );
+    }
+
+    #[test]
+    fn a_file_names_fingers_0_and_1() {
+        use crate::form_testing::{read, read_error};
+        assert_eq!(read::<FingerChoice>("Any").unwrap(), FingerChoice::Any);
+        assert_eq!(read::<FingerChoice>("Both").unwrap(), FingerChoice::Both);
+        let one = read::<FingerChoice>("Finger(1)").unwrap();
+        assert_eq!(Fingers::from(one), Fingers::Finger(1));
+        let text = "Finger(2)";
+        let (message, at) = read_error::<FingerChoice>(text);
+        assert_eq!(message, "there is no finger 2: fingers are 0 and 1");
+        assert_eq!(at, 8, "at the index");
+        let (message, _) = read_error::<FingerChoice>("Either");
+        assert!(message.contains("`FingerChoice`"), "{message}");
     }
 }

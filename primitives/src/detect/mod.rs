@@ -24,21 +24,35 @@
 //! Stress-rate sign convention: a strip's output is positive while the compressive
 //! stress over it grows (loading, making contact) and negative while it falls
 //! (unloading, releasing), as the PVDF charge amplifier of §2.2.3 reports it.
+//!
+//! Each detector declares its file form next to it ([`ContactForm`],
+//! [`BreakContactForm`], [`SlipForm`], with the choices they share: [`FingerChoice`],
+//! [`SignalChoice`] and its signal forms, [`StripChoice`]) and the [`EventKind`] it
+//! raises ([`CONTACT`], [`BREAK_CONTACT`], [`SLIP`]). A value's own range is checked
+//! while it is read; what needs two fields (the wrist is one channel) when it is built.
+//!
+//! [`EventKind`]: deft_framework::EventKind
 
 mod break_contact;
 mod contact;
 mod debounce;
 mod fingers;
+mod form;
 mod signal;
 mod slip;
+mod strips;
 mod tracker;
 
-pub use break_contact::BreakContact;
-pub use contact::Contact;
+pub use break_contact::{BREAK_CONTACT, BreakContact, BreakContactForm};
+pub use contact::{CONTACT, Contact, ContactForm};
 pub use debounce::{Debounce, DebounceCounter};
-pub use fingers::Fingers;
-pub use signal::{ContactSignal, Evidence};
-pub use slip::{EDGE_STRIPS, Slip};
+pub use fingers::{FingerChoice, Fingers};
+pub use signal::{
+    ContactSignal, Evidence, FingerForceForm, FingertipForceForm, SignalChoice, StressRateForm,
+    TactileSumForm, WristForceForm,
+};
+pub use slip::{SLIP, Slip, SlipForm};
+pub use strips::{EDGE_STRIPS, StripChoice};
 pub use tracker::ContactTracker;
 
 #[cfg(test)]

@@ -1,6 +1,11 @@
-//! The signals contact can be sensed by, and what one sample of each says.
+//! The signals contact can be sensed by, what one sample of each says, and how a file
+//! chooses one.
 
+use deft_framework::form::check::positive;
+use deft_framework::form::{FormError, Seg};
 use deft_framework::{Percepts, SensorKind, Stamped};
+
+use super::FingerChoice;
 
 /// What one sample of a contact signal says.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -115,6 +120,104 @@ impl ContactSignal {
     }
 }
 
+deft_framework::form_enum! {
+    /// A signal contact is sensed by, with its threshold, as a file writes it.
+    SignalChoice {
+        TactileSum(TactileSumForm),
+        StressRate(StressRateForm),
+        FingerForce(FingerForceForm),
+        FingertipForce(FingertipForceForm),
+        WristForce(WristForceForm),
+    }
+}
+
+deft_framework::form! {
+    /// The sum of the finger's tactile array (every taxel's pressure × area) above
+    /// `threshold`. Slow: one frame per 33–40 ms (§3.2).
+    TactileSumForm as "TactileSum" {
+        /// Force that counts as contact, N.
+        #[check(positive)]
+        threshold: f64 = 0.05,
+    }
+}
+
+deft_framework::form! {
+    /// Stress rate (§2.3.2): contact is made when any strip rises past +`threshold`
+    /// (loading) and broken when one falls past −`threshold` with none rising
+    /// (unloading); in between the contact is held, as the sensor has no DC response.
+    StressRateForm as "StressRate" {
+        /// Strip output that counts as a transient, V (0.015 V in the thesis, set
+        /// above the sensor's noise).
+        #[check(positive)]
+        threshold: f64 = 0.015,
+    }
+}
+
+deft_framework::form! {
+    /// The finger's normal force (a finger force sensor or the tactile sum, whichever
+    /// the plant has, as `MakeContact` uses) above `threshold`.
+    FingerForceForm as "FingerForce" {
+        /// Force that counts as contact, N.
+        #[check(positive)]
+        threshold: f64 = 0.05,
+    }
+}
+
+deft_framework::form! {
+    /// The magnitude of the fingertip force/torque sensor's planar force, normal and
+    /// tangential (§3.3), above `threshold`.
+    FingertipForceForm as "FingertipForce" {
+        /// Force that counts as contact, N.
+        #[check(positive)]
+        threshold: f64 = 0.05,
+    }
+}
+
+deft_framework::form! {
+    /// The magnitude of the wrist force above `threshold`: one channel for the whole
+    /// hand, so it is written with `finger: Any`.
+    WristForceForm as "WristForce" {
+        /// Force that counts as contact, N.
+        #[check(positive)]
+        threshold: f64 = 0.5,
+    }
+}
+
+impl From<&SignalChoice> for ContactSignal {
+    fn from(choice: &SignalChoice) -> ContactSignal {
+        match choice {
+            SignalChoice::TactileSum(s) => ContactSignal::TactileSum {
+                threshold_n: s.threshold,
+            },
+            SignalChoice::StressRate(s) => ContactSignal::StressRate {
+                threshold_v: s.threshold,
+            },
+            SignalChoice::FingerForce(s) => ContactSignal::FingerForce {
+                threshold_n: s.threshold,
+            },
+            SignalChoice::FingertipForce(s) => ContactSignal::FingertipForce {
+                threshold_n: s.threshold,
+            },
+            SignalChoice::WristForce(s) => ContactSignal::WristForce {
+                threshold_n: s.threshold,
+            },
+        }
+    }
+}
+
+/// The wrist is one channel: "which finger" means nothing for it. The error is at the
+/// form's `finger`.
+pub(super) fn one_wrist_channel(finger: FingerChoice, by: &SignalChoice) -> Result<(), FormError> {
+    if matches!(by, SignalChoice::WristForce(_)) && finger != FingerChoice::Any {
+        return Err(FormError::new(
+            "the wrist force is one channel for the whole hand: it cannot tell the fingers apart",
+        )
+        .with_help("write `finger: Any` (or leave it out) with `WristForce`")
+        .at(&[Seg::Field("finger")]));
+    }
+    Ok(())
+}
+
 /// `s`'s stamp with another value.
 fn with_value<T, U>(s: Stamped<T>, value: U) -> Stamped<U> {
     Stamped {
@@ -132,4 +235,52 @@ fn above(s: Stamped<f64>, threshold: f64) -> Stamped<Evidence> {
         Evidence::Free
     };
     with_value(s, evidence)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::form_testing::{col, read, read_error};
+
+    #[test]
+    fn every_signal_reads_with_its_default_threshold() {
+        let cases = [
+            (
+                "TactileSum()",
+                ContactSignal::TactileSum { threshold_n: 0.05 },
+            ),
+            (
+                "StressRate()",
+                ContactSignal::StressRate { threshold_v: 0.015 },
+            ),
+            (
+                "FingerForce()",
+                ContactSignal::FingerForce { threshold_n: 0.05 },
+            ),
+            (
+                "FingertipForce()",
+                ContactSignal::FingertipForce { threshold_n: 0.05 },
+            ),
+            (
+                "WristForce()",
+                ContactSignal::WristForce { threshold_n: 0.5 },
+            ),
+            (
+                "FingerForce(threshold: 0.2)",
+                ContactSignal::FingerForce { threshold_n: 0.2 },
+            ),
+        ];
+        for (text, expected) in cases {
+            let choice: SignalChoice = read(text).unwrap();
+            assert_eq!(ContactSignal::from(&choice), expected, "{text}");
+        }
+    }
+
+    #[test]
+    fn a_threshold_is_positive_at_its_value() {
+        let text = "StressRate(threshold: -0.015)";
+        let (message, at) = read_error::<SignalChoice>(text);
+        assert_eq!(message, "`threshold` must be greater than 0, got -0.015");
+        assert_eq!(at, col(text, "threshold"));
+    }
 }

@@ -4,16 +4,93 @@ use deft_framework::{
     AxisSet, Detector, EventKind, N_FINGERS, N_STRESS_STRIPS, Nanos, Needs, Status, TickContext,
 };
 
-use super::{ContactSignal, ContactTracker, Debounce, DebounceCounter, Fingers};
+use deft_framework::form::check::{duration, positive, positive_if_set};
+use deft_framework::form::{Builder, EventForm, FormError, Seg, Vocabulary};
 
-/// The outermost strips of the sensor (0 and the last): where the edge of a contact
-/// centred on the fingertip lies, whose micro-slips precede gross slip (§2.4, Fig 2.15).
-pub const EDGE_STRIPS: [bool; N_STRESS_STRIPS] = {
-    let mut strips = [false; N_STRESS_STRIPS];
-    strips[0] = true;
-    strips[N_STRESS_STRIPS - 1] = true;
-    strips
-};
+use super::FingerChoice::{self, Any};
+use super::StripChoice::{self, All};
+use super::debounce::debounce_samples;
+use super::{ContactSignal, ContactTracker, Debounce, DebounceCounter, Fingers, SignalChoice};
+
+/// The kind of event [`Slip`] raises: a finger in contact shows incipient slip.
+pub const SLIP: EventKind = EventKind::new("Slip");
+
+deft_framework::form! {
+    /// Incipient slip (§2.4): fires while a finger in contact has a watched
+    /// stress-rate strip above `threshold` in magnitude, once the contact is `settle`
+    /// old. The rule: the contact transient is far larger than slip signals, so the
+    /// strips are ignored while it settles (and, with `transient`, again after any
+    /// later signal that large); slip shows at the contact's edges while strips out
+    /// of contact stay quiet, so `strips` can restrict the test to the edge strips.
+    SlipForm as "Slip" {
+        /// Which finger: `Any` (either slips), `Both` (both at once), or `Finger(0)` /
+        /// `Finger(1)`.
+        finger: FingerChoice = Any,
+        /// Strip output magnitude that counts as slip, V (default: the noise-based
+        /// 15 mV of §2.3.2; the sensor's noise sets how low it can go).
+        #[check(positive)]
+        threshold: f64 = 0.015,
+        /// How the finger's contact is sensed, with its threshold (see Contact
+        /// signals), e.g. `FingerForce(threshold: 0.05)`. With `StressRate(...)` a slip
+        /// signal past −threshold reads as a release; a force keeps the two apart.
+        contact: SignalChoice,
+        /// Which strips are watched: `All`, `Edges` (the outermost two, 0 and 3), or
+        /// `Only([i, ...])` (strip 0 at the most negative arc).
+        strips: StripChoice = All,
+        /// How long a contact must have lasted before its strips are watched, s.
+        #[check(duration)]
+        settle: f64 = 0.1,
+        /// Strip output magnitude at or above which a signal is a contact transient
+        /// (another contact, a regrasp, a knock), not slip: the settling time starts
+        /// again from it, V (None: no such ceiling).
+        #[check(positive_if_set)]
+        transient: Option<f64> = None,
+        /// Consecutive fresh sensor samples the slip signal (and the contact decision)
+        /// must hold on before the event. Held samples do not count.
+        #[check(debounce_samples)]
+        debounce: u64 = 1,
+        /// Least time from the first to the latest of those samples, s.
+        #[check(duration)]
+        hold: f64 = 0.0,
+        /// Treat the fingers as in contact when the phase is entered (the settling
+        /// time then counts from entry); for a stress-rate `contact` in a phase entered
+        /// holding an object.
+        assume_contact: bool = false,
+    }
+}
+
+impl SlipForm {
+    /// The detector the form describes, or what is wrong with it (at its field).
+    pub fn detector(&self) -> Result<Slip, FormError> {
+        if let SignalChoice::WristForce(_) = self.contact {
+            return Err(FormError::new(
+                "`Slip` needs to know which finger is in contact, and the wrist force is one channel for the whole hand",
+            )
+            .with_help(
+                "use `FingerForce(...)`, `FingertipForce(...)`, `TactileSum(...)` or `StressRate(...)`",
+            )
+            .at(&[Seg::Field("contact")]));
+        }
+        Ok(Slip::new(
+            self.finger.into(),
+            self.threshold,
+            (&self.contact).into(),
+            Debounce::from_form(self.debounce, self.hold)?,
+        )
+        .with_strips(self.strips.mask())
+        .with_settle_ns(super::form::nanos("settle", self.settle)?)
+        .with_transient_v(self.transient)
+        .assuming_contact(self.assume_contact))
+    }
+}
+
+impl<V: Vocabulary> EventForm<V> for SlipForm {
+    const KIND: EventKind = SLIP;
+
+    fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Detector>> {
+        super::form::boxed(self.detector(), b)
+    }
+}
 
 #[derive(Clone, Copy, Debug, Default)]
 struct FingerSlip {
@@ -36,7 +113,7 @@ struct FingerSlip {
 ///   knock), not slip, and the settling time starts again from it.
 /// - **Where the contact slips.** Incipient slip shows at the edges of the contact,
 ///   while strips out of contact stay quiet (Fig 2.15); `strips` restricts the test to
-///   some strips (e.g. [`EDGE_STRIPS`]) so that vibration elsewhere is not taken for
+///   some strips (e.g. [`EDGE_STRIPS`](super::EDGE_STRIPS)) so that vibration elsewhere is not taken for
 ///   slip.
 /// - Slip vibrations are bipolar, so the test is on |V|; the condition must hold for the
 ///   debounce (which the contact decision uses too).
@@ -141,7 +218,7 @@ impl Slip {
 
 impl Detector for Slip {
     fn kind(&self) -> EventKind {
-        EventKind::Slip
+        SLIP
     }
 
     fn needs(&self) -> Needs {
@@ -171,6 +248,7 @@ impl Detector for Slip {
 
 #[cfg(test)]
 mod tests {
+    use super::super::EDGE_STRIPS;
     use super::super::script::*;
     use super::*;
     use deft_framework::{Percepts, SensorKind, run_detector};
@@ -305,5 +383,79 @@ mod tests {
         let d = slip(EDGE_STRIPS);
         let needs: Vec<_> = d.needs().sensors.iter().collect();
         assert_eq!(needs, [SensorKind::FingerForce, SensorKind::StressRate]);
+    }
+
+    #[test]
+    fn the_form_fills_its_defaults_and_builds_the_detector() {
+        use crate::form_testing::{NoVocabulary, build_detector, read};
+        use deft_framework::form::Documented;
+        let form: SlipForm = read("Slip(contact: FingerForce())").unwrap();
+        let d = form.detector().unwrap();
+        assert_eq!(d.fingers, Fingers::Any);
+        assert_eq!(d.threshold_v, 0.015);
+        assert_eq!(d.strips, [true; N_STRESS_STRIPS]);
+        assert_eq!(d.settle_ns, Slip::DEFAULT_SETTLE_NS);
+        assert_eq!(d.transient_v, None);
+        assert_eq!(d.debounce, Debounce::NONE);
+        assert_eq!(d.contact.signal(), FORCE);
+        assert!(!d.contact.assumes_contact());
+        let form: SlipForm = read(
+            "Slip(finger: Finger(1), threshold: 0.01, contact: StressRate(), strips: Edges, \
+             settle: 0.05, transient: 0.05, debounce: 2, hold: 0.002, assume_contact: true)",
+        )
+        .unwrap();
+        let d = form.detector().unwrap();
+        assert_eq!(d.fingers, Fingers::Finger(1));
+        assert_eq!(d.threshold_v, 0.01);
+        assert_eq!(d.strips, EDGE_STRIPS);
+        assert_eq!(d.settle_ns, 50_000_000);
+        assert_eq!(d.transient_v, Some(0.05));
+        let debounce = Debounce {
+            samples: 2,
+            hold_ns: 2_000_000,
+        };
+        assert_eq!((d.debounce, d.contact.debounce()), (debounce, debounce));
+        assert!(d.contact.assumes_contact());
+        let built = build_detector(&form);
+        assert_eq!(built.kind(), SLIP);
+        assert_eq!(built.needs(), d.needs());
+        let kind = <SlipForm as EventForm<NoVocabulary>>::KIND;
+        assert_eq!(kind.name(), SlipForm::DOC.name);
+    }
+
+    #[test]
+    fn range_errors_are_at_their_values() {
+        use crate::form_testing::{col, read_error};
+        let text = "Slip(contact: FingerForce(), settle: 7200.0)";
+        let (message, at) = read_error::<SlipForm>(text);
+        assert_eq!(message, "`settle` must be at most 3600, got 7200");
+        assert_eq!(at, col(text, "settle"));
+        let text = "Slip(contact: FingerForce(), transient: 0.0)";
+        let (message, at) = read_error::<SlipForm>(text);
+        assert_eq!(message, "`transient` must be greater than 0, got 0");
+        assert_eq!(at, col(text, "transient"));
+        let text = "Slip(contact: FingerForce(), strips: Only([1, 9]))";
+        let (message, at) = read_error::<SlipForm>(text);
+        assert_eq!(message, "there is no strip 9: strips are 0 to 3");
+        assert_eq!(at, col(text, "strips") + "Only([1, ".len());
+    }
+
+    #[test]
+    fn the_contact_is_not_the_wrist() {
+        use crate::form_testing::{build_errors, read};
+        let form: SlipForm = read("Slip(contact: WristForce())").unwrap();
+        let errors = build_errors(&form);
+        assert_eq!(errors.len(), 1);
+        assert_eq!(errors[0].at, [Seg::Field("contact")]);
+        assert_eq!(
+            errors[0].message,
+            "`Slip` needs to know which finger is in contact, and the wrist force is one channel for the whole hand"
+        );
+        assert_eq!(
+            errors[0].help.as_deref(),
+            Some(
+                "use `FingerForce(...)`, `FingertipForce(...)`, `TactileSum(...)` or `StressRate(...)`"
+            )
+        );
     }
 }

@@ -63,6 +63,16 @@ impl ContactTracker {
         self.signal
     }
 
+    /// How long evidence must persist before a channel flips.
+    pub fn debounce(&self) -> Debounce {
+        self.debounce
+    }
+
+    /// Whether every channel starts in contact after a reset.
+    pub fn assumes_contact(&self) -> bool {
+        self.assume_contact
+    }
+
     /// Forgets every channel's state (phase entry at `now_ns`).
     pub fn reset(&mut self, now_ns: Nanos) {
         self.channels = [self.fresh_channel(now_ns); N_FINGERS];

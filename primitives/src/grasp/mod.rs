@@ -11,9 +11,9 @@ mod increase_grasp_force;
 mod make_contact;
 mod two_finger_contact;
 
-pub use increase_grasp_force::IncreaseGraspForce;
-pub use make_contact::MakeContact;
-pub use two_finger_contact::MakeTwoFingerContact;
+pub use increase_grasp_force::{IncreaseGraspForce, IncreaseGraspForceForm};
+pub use make_contact::{MakeContact, MakeContactForm};
+pub use two_finger_contact::{MakeTwoFingerContact, MakeTwoFingerContactForm};
 
 use deft_framework::{N_FINGERS, Percepts};
 

@@ -1,21 +1,59 @@
 //! `MakeTwoFingerContact`: bring both fingers to a light contact force (eq 4.3–4.4).
 
+use deft_framework::form::check::{non_negative, positive};
+use deft_framework::form::{Builder, NodeForm, Vocabulary};
 use deft_framework::{Axis, AxisSet, Effort, Needs, Node, SensorKind, Status, TickContext};
 
-/// Coordinated arm-and-gripper motion that brings both fingers to `force_n` without
+deft_framework::form! {
+    /// The make-two-finger-contact primitive (eq 4.3–4.4): each finger closes at
+    /// gain·(force − Fᵢ), realised by the tool's vy and the grip, so the object is not
+    /// pushed. Done while both finger forces are within `tolerance` of `force`.
+    MakeTwoFingerContactForm as "MakeTwoFingerContact" {
+        /// Desired force on each finger, N.
+        #[check(positive)]
+        force: f64 = 0.2,
+        /// Closing speed per newton of force error, m/(s·N).
+        #[check(non_negative)]
+        gain: f64 = 0.01,
+        /// Force error under which contact counts as made, N.
+        #[check(positive)]
+        tolerance: f64 = 0.05,
+    }
+}
+
+/// Coordinated arm-and-gripper motion that brings both fingers to `force` without
 /// pushing the object: each finger's closing speed is `cᵢ = gain · (F_des − Fᵢ)`
 /// (eq 4.3), and the pair maps to the tool's `vy` and the `grip` rate by eq 4.4 (see
-/// [`crate::grasp`] for the signs). A finger already pressing harder than `force_n`
+/// [`crate::grasp`] for the signs). A finger already pressing harder than `force`
 /// backs off while the other closes, so the tool moves with the object instead of
-/// shoving it. Done while both forces are within `tolerance_n` of `force_n`.
+/// shoving it. Done while both forces are within `tolerance` of `force`.
 #[derive(Clone, Debug)]
 pub struct MakeTwoFingerContact {
-    /// Desired force on each finger, N.
-    pub force_n: f64,
-    /// Closing speed per newton of force error, m/(s·N).
-    pub gain: f64,
-    /// Force error under which the contact counts as made, N.
-    pub tolerance_n: f64,
+    form: MakeTwoFingerContactForm,
+}
+
+impl MakeTwoFingerContact {
+    /// The node that runs `form`.
+    pub fn new(form: MakeTwoFingerContactForm) -> Self {
+        MakeTwoFingerContact { form }
+    }
+
+    /// What it runs.
+    pub fn form(&self) -> &MakeTwoFingerContactForm {
+        &self.form
+    }
+}
+
+impl From<MakeTwoFingerContactForm> for MakeTwoFingerContact {
+    fn from(form: MakeTwoFingerContactForm) -> Self {
+        MakeTwoFingerContact::new(form)
+    }
+}
+
+impl<V: Vocabulary> NodeForm<V> for MakeTwoFingerContactForm {
+    fn build(&self, _: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {
+        Some(Box::new(MakeTwoFingerContact::new(self.clone())))
+    }
 }
 
 impl Node for MakeTwoFingerContact {
@@ -36,11 +74,12 @@ impl Node for MakeTwoFingerContact {
             effort.push_axis(Axis::Grip, 0.0);
             return Status::Running;
         };
-        let c0 = self.gain * (self.force_n - f0);
-        let c1 = self.gain * (self.force_n - f1);
+        let form = &self.form;
+        let c0 = form.gain * (form.force - f0);
+        let c1 = form.gain * (form.force - f1);
         effort.push_axis(Axis::Vy, (c1 - c0) / 2.0);
         effort.push_axis(Axis::Grip, -(c0 + c1));
-        let met = |f: f64| (f - self.force_n).abs() <= self.tolerance_n;
+        let met = |f: f64| (f - form.force).abs() <= form.tolerance;
         Status::done_if(met(f0) && met(f1))
     }
 }
@@ -48,14 +87,15 @@ impl Node for MakeTwoFingerContact {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::form_testing::{assert_builds, col, read, read_error};
     use deft_framework::Harness;
 
     fn node() -> MakeTwoFingerContact {
-        MakeTwoFingerContact {
-            force_n: 0.2,
+        MakeTwoFingerContact::new(MakeTwoFingerContactForm {
+            force: 0.2,
             gain: 0.01,
-            tolerance_n: 0.05,
-        }
+            tolerance: 0.05,
+        })
     }
 
     #[test]
@@ -83,5 +123,28 @@ mod tests {
         assert_eq!(step.status, Status::Done);
         let far = h.tick(&super::super::percepts_with_forces(0.22, 0.1));
         assert_eq!(far.status, Status::Running);
+    }
+
+    #[test]
+    fn the_form_fills_its_defaults_and_builds_the_node() {
+        let form: MakeTwoFingerContactForm = read("MakeTwoFingerContact()").unwrap();
+        let MakeTwoFingerContact { form: expected } = node();
+        assert_eq!(form, expected);
+        let script = [
+            super::super::percepts_with_forces(0.2, 0.0),
+            super::super::percepts_with_forces(0.22, 0.17),
+        ];
+        assert_builds(&form, node(), &script);
+    }
+
+    #[test]
+    fn a_range_error_names_the_field_at_its_value() {
+        let text = "MakeTwoFingerContact(force: 0.2, gain: -0.5)";
+        let (message, at) = read_error::<MakeTwoFingerContactForm>(text);
+        assert_eq!(
+            message,
+            "`gain` must not be negative, got -0.5\n= help: a negative gain drives away from the goal"
+        );
+        assert_eq!(at, col(text, "gain"));
     }
 }

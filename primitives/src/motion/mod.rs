@@ -4,9 +4,9 @@ mod move_to;
 mod stay_on_line;
 mod turn_to;
 
-pub use move_to::MoveTo;
-pub use stay_on_line::StayOnLine;
-pub use turn_to::TurnTo;
+pub use move_to::{MoveTo, MoveToForm};
+pub use stay_on_line::{StayOnLine, StayOnLineForm};
+pub use turn_to::{TurnTo, TurnToForm};
 
 use deft_framework::{AxisVector, Percepts, ToolState};
 use nalgebra::Vector3;
@@ -14,6 +14,11 @@ use nalgebra::Vector3;
 /// The latest tool state, if the plant has delivered one.
 fn tool(percepts: &Percepts) -> Option<ToolState> {
     percepts.tool.map(|t| t.value)
+}
+
+/// A point or direction as a file writes it, as a vector.
+fn vec3(v: (f64, f64, f64)) -> Vector3<f64> {
+    Vector3::new(v.0, v.1, v.2)
 }
 
 /// The task row over the command space whose product with the command is the tool

@@ -1,29 +1,69 @@
 //! `MoveTo`: servo the tool origin to a point in the base frame.
 
+use deft_framework::form::check::{non_negative, positive, positive_if_set};
+use deft_framework::form::{Builder, NodeForm, Vocabulary};
 use deft_framework::{Axis, AxisSet, Effort, Needs, Node, SensorKind, Status, TickContext};
 use nalgebra::Vector3;
 
-/// Drives the tool origin to `target_in_base` with the proportional law
-/// `ṗ = gain · (target − p)`, its speed capped at `max_speed_m_s` if set (so a path of
+deft_framework::form! {
+    /// Servo the tool origin to a point in the base frame (ṗ = gain·(target − p), at most
+    /// `speed` if given), on vx vy vz. Done while within `tolerance`; keeps holding the
+    /// point after.
+    MoveToForm as "MoveTo" {
+        /// Goal for the tool origin, base frame, m.
+        target: (f64, f64, f64),
+        /// Proportional gain, 1/s.
+        #[check(non_negative)]
+        gain: f64 = 1.0,
+        /// Distance under which the goal counts as met, m.
+        #[check(positive)]
+        tolerance: f64 = 0.001,
+        /// Speed cap, m/s, or `None` for none.
+        #[check(positive_if_set)]
+        speed: Option<f64> = None,
+        /// Servo only base x and y (a planar stage: needs only vx vy).
+        planar: bool = false,
+    }
+}
+
+/// Drives the tool origin to the form's `target` (base frame) with the proportional law
+/// `ṗ = gain · (target − p)`, its speed capped at `speed` if set (so a path of
 /// `MoveTo`s runs at constant speed and turns its corners with whatever acceleration the
 /// plant can give), on the three base-frame directions, expressed as three task rows over
 /// `vx vy vz` (so it composes with other tasks under `Prioritized`).
-/// Done while within `tolerance_m`; keeps servoing after that, so it holds the point.
+/// Done while within `tolerance`; keeps servoing after that, so it holds the point.
 /// Without a tool-pose sample yet it asks for nothing and keeps running.
+///
+/// `planar` servoes only base x and y, for a planar stage (needs only `vx vy`). It is
+/// meant for a tool whose z axis is parallel to base z (a stage, a hand in a plane, a
+/// gripper pointing down), where base x and y map onto the tool's `vx vy`.
 #[derive(Clone, Debug)]
 pub struct MoveTo {
-    /// Goal for the tool origin, base frame, m.
-    pub target_in_base: Vector3<f64>,
-    /// Proportional gain, 1/s.
-    pub gain: f64,
-    /// Distance under which the goal counts as met, m.
-    pub tolerance_m: f64,
-    /// Speed cap, m/s (`None`: none).
-    pub max_speed_m_s: Option<f64>,
-    /// Servo only base x and y, for a planar stage (needs only `vx vy`). Meant for a tool
-    /// whose z axis is parallel to base z (a stage, a hand in a plane, a gripper pointing
-    /// down), where base x and y map onto the tool's `vx vy`.
-    pub planar: bool,
+    form: MoveToForm,
+}
+
+impl MoveTo {
+    /// The node that runs `form`.
+    pub fn new(form: MoveToForm) -> Self {
+        MoveTo { form }
+    }
+
+    /// What it runs.
+    pub fn form(&self) -> &MoveToForm {
+        &self.form
+    }
+}
+
+impl From<MoveToForm> for MoveTo {
+    fn from(form: MoveToForm) -> Self {
+        MoveTo::new(form)
+    }
+}
+
+impl<V: Vocabulary> NodeForm<V> for MoveToForm {
+    fn build(&self, _: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {
+        Some(Box::new(MoveTo::new(self.clone())))
+    }
 }
 
 impl Node for MoveTo {
@@ -32,7 +72,7 @@ impl Node for MoveTo {
     }
 
     fn needs(&self) -> Needs {
-        let axes = if self.planar {
+        let axes = if self.form.planar {
             AxisSet::of(&[Axis::Vx, Axis::Vy])
         } else {
             AxisSet::TRANSLATION
@@ -44,38 +84,40 @@ impl Node for MoveTo {
         let Some(tool) = super::tool(ctx.percepts) else {
             return Status::Running;
         };
-        let mut error = self.target_in_base - tool.pose_in_base.translation.vector;
-        if self.planar {
+        let f = &self.form;
+        let mut error = super::vec3(f.target) - tool.pose_in_base.translation.vector;
+        if f.planar {
             error.z = 0.0;
         }
-        let mut velocity = error * self.gain;
-        if let Some(cap) = self.max_speed_m_s
+        let mut velocity = error * f.gain;
+        if let Some(cap) = f.speed
             && velocity.norm() > cap
         {
             velocity *= cap / velocity.norm();
         }
         let directions = [Vector3::x(), Vector3::y(), Vector3::z()];
-        for axis in &directions[..if self.planar { 2 } else { 3 }] {
+        for axis in &directions[..if f.planar { 2 } else { 3 }] {
             effort.push_row(super::linear_row(&tool, axis), velocity.dot(axis));
         }
-        Status::done_if(error.norm() <= self.tolerance_m)
+        Status::done_if(error.norm() <= f.tolerance)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::form_testing::{assert_builds, col, read, read_error};
     use deft_framework::Harness;
 
     #[test]
     fn commands_the_base_frame_error_through_the_tool_rotation() {
-        let node = MoveTo {
-            target_in_base: Vector3::new(0.1, 0.0, 0.0),
+        let node = MoveTo::new(MoveToForm {
+            target: (0.1, 0.0, 0.0),
             gain: 2.0,
-            tolerance_m: 0.001,
-            max_speed_m_s: None,
+            tolerance: 0.001,
+            speed: None,
             planar: false,
-        };
+        });
         let mut h = Harness::new(node, 10_000_000);
         // Tool yawed by +90°: base +x is tool −y.
         let p = super::super::percepts_at(Vector3::zeros(), std::f64::consts::FRAC_PI_2);
@@ -89,13 +131,13 @@ mod tests {
 
     #[test]
     fn the_speed_cap_keeps_the_direction() {
-        let node = MoveTo {
-            target_in_base: Vector3::new(0.3, 0.4, 0.0),
+        let node = MoveTo::new(MoveToForm {
+            target: (0.3, 0.4, 0.0),
             gain: 10.0,
-            tolerance_m: 0.001,
-            max_speed_m_s: Some(0.04),
+            tolerance: 0.001,
+            speed: Some(0.04),
             planar: false,
-        };
+        });
         let mut h = Harness::new(node, 10_000_000);
         let s = h
             .tick(&super::super::percepts_at(Vector3::zeros(), 0.0))
@@ -111,13 +153,13 @@ mod tests {
 
     #[test]
     fn planar_moves_only_in_x_and_y() {
-        let node = MoveTo {
-            target_in_base: Vector3::new(0.01, 0.0, 0.5),
+        let node = MoveTo::new(MoveToForm {
+            target: (0.01, 0.0, 0.5),
             gain: 1.0,
-            tolerance_m: 0.001,
-            max_speed_m_s: None,
+            tolerance: 0.001,
+            speed: None,
             planar: true,
-        };
+        });
         assert_eq!(node.needs().axes, AxisSet::of(&[Axis::Vx, Axis::Vy]));
         let mut h = Harness::new(node, 10_000_000);
         let step = h.tick(&super::super::percepts_at(Vector3::zeros(), 0.0));
@@ -133,17 +175,51 @@ mod tests {
 
     #[test]
     fn done_within_tolerance_and_idle_without_pose() {
-        let node = MoveTo {
-            target_in_base: Vector3::new(0.1, 0.2, 0.3),
+        let node = MoveTo::new(MoveToForm {
+            target: (0.1, 0.2, 0.3),
             gain: 1.0,
-            tolerance_m: 0.001,
-            max_speed_m_s: None,
+            tolerance: 0.001,
+            speed: None,
             planar: false,
-        };
+        });
         let mut h = Harness::new(node, 10_000_000);
         let none = h.tick(&deft_framework::Percepts::default());
         assert_eq!((none.status, none.effort.len()), (Status::Running, 0));
         let near = super::super::percepts_at(Vector3::new(0.1005, 0.2, 0.3), 0.0);
         assert_eq!(h.tick(&near).status, Status::Done);
+    }
+
+    #[test]
+    fn the_form_fills_its_defaults_and_builds_the_node() {
+        let form: MoveToForm = read("MoveTo(target: (0.1, 0.2, 0.0))").unwrap();
+        let expected = MoveToForm {
+            target: (0.1, 0.2, 0.0),
+            gain: 1.0,
+            tolerance: 0.001,
+            speed: None,
+            planar: false,
+        };
+        assert_eq!(form, expected);
+        let capped: MoveToForm =
+            read("MoveTo(target: (0.1, 0.2, 0.0), speed: 0.02, planar: true)").unwrap();
+        assert_eq!((capped.speed, capped.planar), (Some(0.02), true));
+        let script = [
+            super::super::percepts_at(Vector3::zeros(), 0.3),
+            super::super::percepts_at(Vector3::new(0.1, 0.1995, 0.0), 0.0),
+        ];
+        assert_builds(&form, MoveTo::new(expected), &script);
+        assert_builds(&capped, MoveTo::from(capped.clone()), &script);
+    }
+
+    #[test]
+    fn a_range_error_names_the_field_at_its_value() {
+        let text = "MoveTo(target: (0.1, 0.0, 0.0), tolerance: 0.0)";
+        let (message, at) = read_error::<MoveToForm>(text);
+        assert_eq!(message, "`tolerance` must be greater than 0, got 0");
+        assert_eq!(at, col(text, "tolerance"));
+        let text = "MoveTo(target: (0.1, 0.0, 0.0), speed: -1.0)";
+        let (message, at) = read_error::<MoveToForm>(text);
+        assert_eq!(message, "`speed` must be greater than 0, got -1");
+        assert_eq!(at, col(text, "speed"));
     }
 }

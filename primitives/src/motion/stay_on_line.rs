@@ -1,23 +1,61 @@
 //! `StayOnLine`: keep the tool origin on a line through the base frame.
 
+use deft_framework::form::check::{non_negative, nonzero_vector, positive};
+use deft_framework::form::{Builder, NodeForm, Vocabulary};
 use deft_framework::{AxisSet, Effort, Needs, Node, SensorKind, Status, TickContext};
 use nalgebra::Vector3;
 
-/// Constrains the two directions perpendicular to a line (`point_in_base`,
-/// `direction_in_base`), leaving motion along the line free: two task rows with
-/// `ṗ⊥ = gain · (foot of perpendicular − p)⊥`. Under `Prioritized` above a `MoveTo`, the
-/// tool approaches its goal only along the line (e.g. down the jaw-clearance corridor).
-/// Done while within `tolerance_m` of the line.
+deft_framework::form! {
+    /// Keep the tool origin on a line (two rows perpendicular to it, on vx vy vz),
+    /// leaving motion along the line free. Above a MoveTo in a Prioritized, the tool
+    /// reaches its goal only along the line. Done while within `tolerance` of the line.
+    StayOnLineForm as "StayOnLine" {
+        /// A point of the line, base frame, m.
+        point: (f64, f64, f64),
+        /// Direction of the line, base frame (any length but zero).
+        #[check(nonzero_vector)]
+        direction: (f64, f64, f64),
+        /// Proportional gain, 1/s.
+        #[check(non_negative)]
+        gain: f64 = 1.0,
+        /// Distance from the line under which the constraint counts as met, m.
+        #[check(positive)]
+        tolerance: f64 = 0.001,
+    }
+}
+
+/// Constrains the two directions perpendicular to a line (the form's `point` and
+/// `direction`, base frame; the direction is normalised on use), leaving motion along
+/// the line free: two task rows with `ṗ⊥ = gain · (foot of perpendicular − p)⊥`. Under
+/// `Prioritized` above a `MoveTo`, the tool approaches its goal only along the line
+/// (e.g. down the jaw-clearance corridor). Done while within `tolerance` of the line.
 #[derive(Clone, Debug)]
 pub struct StayOnLine {
-    /// A point of the line, base frame, m.
-    pub point_in_base: Vector3<f64>,
-    /// Direction of the line, base frame (normalised on use; must be non-zero).
-    pub direction_in_base: Vector3<f64>,
-    /// Proportional gain, 1/s.
-    pub gain: f64,
-    /// Distance from the line under which the constraint counts as met, m.
-    pub tolerance_m: f64,
+    form: StayOnLineForm,
+}
+
+impl StayOnLine {
+    /// The node that runs `form`.
+    pub fn new(form: StayOnLineForm) -> Self {
+        StayOnLine { form }
+    }
+
+    /// What it runs.
+    pub fn form(&self) -> &StayOnLineForm {
+        &self.form
+    }
+}
+
+impl From<StayOnLineForm> for StayOnLine {
+    fn from(form: StayOnLineForm) -> Self {
+        StayOnLine::new(form)
+    }
+}
+
+impl<V: Vocabulary> NodeForm<V> for StayOnLineForm {
+    fn build(&self, _: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {
+        Some(Box::new(StayOnLine::new(self.clone())))
+    }
 }
 
 impl Node for StayOnLine {
@@ -33,8 +71,9 @@ impl Node for StayOnLine {
         let Some(tool) = super::tool(ctx.percepts) else {
             return Status::Running;
         };
-        let d = self.direction_in_base.normalize();
-        let to_point = self.point_in_base - tool.pose_in_base.translation.vector;
+        let f = &self.form;
+        let d = super::vec3(f.direction).normalize();
+        let to_point = super::vec3(f.point) - tool.pose_in_base.translation.vector;
         let off_line = to_point - d * d.dot(&to_point);
         // Any orthonormal pair perpendicular to d spans the constrained directions.
         let n1 = d
@@ -46,25 +85,26 @@ impl Node for StayOnLine {
             .normalize();
         let n2 = d.cross(&n1);
         for n in [n1, n2] {
-            effort.push_row(super::linear_row(&tool, &n), self.gain * off_line.dot(&n));
+            effort.push_row(super::linear_row(&tool, &n), f.gain * off_line.dot(&n));
         }
-        Status::done_if(off_line.norm() <= self.tolerance_m)
+        Status::done_if(off_line.norm() <= f.tolerance)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::form_testing::{assert_builds, col, read, read_error};
     use deft_framework::{Axis, Harness};
 
     #[test]
     fn pulls_back_to_a_vertical_line_and_leaves_z_free() {
-        let node = StayOnLine {
-            point_in_base: Vector3::new(0.0, 0.0, 0.0),
-            direction_in_base: Vector3::z(),
+        let node = StayOnLine::new(StayOnLineForm {
+            point: (0.0, 0.0, 0.0),
+            direction: (0.0, 0.0, 1.0),
             gain: 1.0,
-            tolerance_m: 1e-4,
-        };
+            tolerance: 1e-4,
+        });
         let mut h = Harness::new(node, 10_000_000);
         let step = h.tick(&super::super::percepts_at(
             Vector3::new(0.01, -0.02, 0.5),
@@ -78,5 +118,30 @@ mod tests {
         approx::assert_abs_diff_eq!(s[Axis::Vz.index()], 0.0, epsilon = 1e-12);
         let on = h.tick(&super::super::percepts_at(Vector3::new(0.0, 0.0, 0.2), 0.0));
         assert_eq!(on.status, Status::Done);
+    }
+
+    #[test]
+    fn the_form_fills_its_defaults_and_builds_the_node() {
+        let form: StayOnLineForm =
+            read("StayOnLine(point: (0.0, 0.1, 0.0), direction: (0.0, 0.0, 2.0))").unwrap();
+        let expected = StayOnLineForm {
+            point: (0.0, 0.1, 0.0),
+            direction: (0.0, 0.0, 2.0),
+            gain: 1.0,
+            tolerance: 0.001,
+        };
+        assert_eq!(form, expected);
+        let script = [super::super::percepts_at(Vector3::new(0.01, 0.0, 0.3), 0.2)];
+        assert_builds(&form, StayOnLine::new(expected), &script);
+    }
+
+    #[test]
+    fn a_zero_direction_is_an_error_at_its_value() {
+        let text = "StayOnLine(point: (0.0, 0.0, 0.0), direction: (0.0, 0.0, 0.0))";
+        let (message, at) = read_error::<StayOnLineForm>(text);
+        assert_eq!(message, "`direction` must be a non-zero direction");
+        // A compound value is checked once it has been read: ron places the error on
+        // its last token, still within the value.
+        assert!((col(text, "direction")..text.len()).contains(&at), "{at}");
     }
 }

@@ -1,19 +1,57 @@
 //! `TurnTo`: servo the tool's yaw about the base vertical.
 
+use deft_framework::form::check::{non_negative, positive};
+use deft_framework::form::{Builder, NodeForm, Vocabulary};
 use deft_framework::{AxisSet, Effort, Needs, Node, SensorKind, Status, TickContext};
 use nalgebra::Vector3;
 
-/// Turns the tool about the base z axis to `yaw_rad` with `ω_z = gain · (yaw − ψ)`
-/// (error wrapped to (−π, π], so it turns the short way), as one task row over
-/// `wx wy wz`. Done while within `tolerance_rad`.
+deft_framework::form! {
+    /// Turn the tool about the base vertical to a yaw (ω = gain·error, the short way
+    /// round), on wx wy wz. Done while within `tolerance_deg`.
+    TurnToForm as "TurnTo" {
+        /// Goal yaw about base z, degrees.
+        yaw_deg: f64,
+        /// Proportional gain, 1/s.
+        #[check(non_negative)]
+        gain: f64 = 1.0,
+        /// Yaw error under which the goal counts as met, degrees.
+        #[check(positive)]
+        tolerance_deg: f64 = 0.5,
+    }
+}
+
+/// Turns the tool about the base z axis to the form's `yaw_deg` with
+/// `ω_z = gain · (yaw − ψ)` (error wrapped to (−π, π], so it turns the short way), as
+/// one task row over `wx wy wz`. Done while within `tolerance_deg`. The degrees are
+/// converted to radians where they are used (`f64::to_radians`, exact enough and the
+/// same number every tick), so the node keeps only what the file says.
 #[derive(Clone, Debug)]
 pub struct TurnTo {
-    /// Goal yaw of the tool about base z, rad.
-    pub yaw_rad: f64,
-    /// Proportional gain, 1/s.
-    pub gain: f64,
-    /// Yaw error under which the goal counts as met, rad.
-    pub tolerance_rad: f64,
+    form: TurnToForm,
+}
+
+impl TurnTo {
+    /// The node that runs `form`.
+    pub fn new(form: TurnToForm) -> Self {
+        TurnTo { form }
+    }
+
+    /// What it runs.
+    pub fn form(&self) -> &TurnToForm {
+        &self.form
+    }
+}
+
+impl From<TurnToForm> for TurnTo {
+    fn from(form: TurnToForm) -> Self {
+        TurnTo::new(form)
+    }
+}
+
+impl<V: Vocabulary> NodeForm<V> for TurnToForm {
+    fn build(&self, _: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {
+        Some(Box::new(TurnTo::new(self.clone())))
+    }
 }
 
 /// `angle` wrapped to (−π, π].
@@ -40,24 +78,26 @@ impl Node for TurnTo {
             return Status::Running;
         };
         let yaw = tool.pose_in_base.rotation.euler_angles().2;
-        let error = wrap(self.yaw_rad - yaw);
-        effort.push_row(super::angular_row(&tool, &Vector3::z()), self.gain * error);
-        Status::done_if(error.abs() <= self.tolerance_rad)
+        let f = &self.form;
+        let error = wrap(f.yaw_deg.to_radians() - yaw);
+        effort.push_row(super::angular_row(&tool, &Vector3::z()), f.gain * error);
+        Status::done_if(error.abs() <= f.tolerance_deg.to_radians())
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::form_testing::{assert_builds, col, read, read_error};
     use deft_framework::{Axis, Harness};
 
     #[test]
     fn turns_the_short_way_round() {
-        let node = TurnTo {
-            yaw_rad: 3.0,
+        let node = TurnTo::new(TurnToForm {
+            yaw_deg: 3f64.to_degrees(),
             gain: 1.0,
-            tolerance_rad: 0.01,
-        };
+            tolerance_deg: 0.01f64.to_degrees(),
+        });
         let mut h = Harness::new(node, 10_000_000);
         let step = h.tick(&super::super::percepts_at(Vector3::zeros(), -3.0));
         // From −3 to +3 rad the short way is −(2π − 6) rad.
@@ -70,5 +110,38 @@ mod tests {
         assert_eq!(step.status, Status::Running);
         let there = h.tick(&super::super::percepts_at(Vector3::zeros(), 2.995));
         assert_eq!(there.status, Status::Done);
+    }
+
+    #[test]
+    fn the_form_is_in_degrees_and_the_node_in_radians() {
+        let form: TurnToForm = read("TurnTo(yaw_deg: 90.0)").unwrap();
+        let expected = TurnToForm {
+            yaw_deg: 90.0,
+            gain: 1.0,
+            tolerance_deg: 0.5,
+        };
+        assert_eq!(form, expected);
+        let mut h = Harness::new(TurnTo::new(form.clone()), 10_000_000);
+        let step = h.tick(&super::super::percepts_at(Vector3::zeros(), 0.0));
+        assert_eq!(step.effort.solve()[Axis::Wz.index()], 90f64.to_radians());
+        // 0.4° off is within the default 0.5°.
+        let near = super::super::percepts_at(Vector3::zeros(), 89.6f64.to_radians());
+        assert_eq!(h.tick(&near).status, Status::Done);
+        let script = [
+            super::super::percepts_at(Vector3::zeros(), -2.0),
+            super::super::percepts_at(Vector3::zeros(), 89.6f64.to_radians()),
+        ];
+        assert_builds(&form, TurnTo::new(expected), &script);
+    }
+
+    #[test]
+    fn a_range_error_names_the_field_at_its_value() {
+        let text = "TurnTo(yaw_deg: 10.0, gain: -1.0)";
+        let (message, at) = read_error::<TurnToForm>(text);
+        assert_eq!(
+            message,
+            "`gain` must not be negative, got -1\n= help: a negative gain drives away from the goal"
+        );
+        assert_eq!(at, col(text, "gain"));
     }
 }

@@ -4,32 +4,19 @@ use std::path::Path;
 
 use super::Exit;
 use crate::load::{FileKind, sniff};
-use crate::plants::{PLANT_NAMES, default_plant};
+use crate::registry::PlantChoice;
 use crate::scenario::{check_task, load_scenario};
 use crate::source::{MAX_SOURCE_BYTES, SourceFile, did_you_mean};
-use crate::spec::NodeSpec;
 
-fn count_nodes(n: &NodeSpec) -> usize {
-    1 + match n {
-        NodeSpec::Phases(p) => p.phases.iter().map(|ph| count_nodes(&ph.run)).sum(),
-        other => other
-            .children()
-            .map_or(0, |c| c.iter().map(count_nodes).sum()),
-    }
-}
-
-fn describe_root(root: &NodeSpec) -> String {
-    let nodes = count_nodes(root);
-    match root {
-        NodeSpec::Phases(p) => {
-            let names: Vec<&str> = p.phases.iter().map(|ph| ph.name.as_str()).collect();
-            format!(
-                "{nodes} nodes in {} phases ({})",
-                names.len(),
-                names.join(", ")
-            )
-        }
-        _ => format!("{nodes} nodes"),
+fn describe(nodes: usize, phases: &[String]) -> String {
+    if phases.is_empty() {
+        format!("{nodes} nodes")
+    } else {
+        format!(
+            "{nodes} nodes in {} phases ({})",
+            phases.len(),
+            phases.join(", ")
+        )
     }
 }
 
@@ -44,10 +31,14 @@ pub fn check(path: &Path, plant_name: Option<&str>) -> Exit {
     };
     let plant = match plant_name {
         None => None,
-        Some(name) => match default_plant(name) {
-            Some(p) => Some(p),
+        Some(name) => match PlantChoice::default_plant(name) {
+            Some(Ok(p)) => Some(p),
+            Some(Err(e)) => {
+                errln!("error: plant `{name}` cannot be built with its defaults: {e}");
+                return Exit::BadInput;
+            }
             None => {
-                let help = did_you_mean(name, PLANT_NAMES)
+                let help = did_you_mean(name, PlantChoice::NAMES)
                     .map_or(String::new(), |h| format!("\n  = help: {h}"));
                 errln!("error: unknown plant `{name}`{help}");
                 return Exit::BadInput;
@@ -56,7 +47,7 @@ pub fn check(path: &Path, plant_name: Option<&str>) -> Exit {
     };
     match kind {
         FileKind::Task => match check_task(path, plant.as_deref()) {
-            Ok(task) => {
+            Ok((task, nodes, phases)) => {
                 let against = plant.as_ref().map_or(
                     " (not checked against a plant: use --plant NAME)".to_owned(),
                     |p| format!(", checked against plant {}", p.spec().name),
@@ -65,7 +56,7 @@ pub fn check(path: &Path, plant_name: Option<&str>) -> Exit {
                     "ok: task `{}` in {}: {}{against}",
                     task.spec.name,
                     path.display(),
-                    describe_root(&task.spec.root)
+                    describe(nodes, &phases)
                 );
                 Exit::Ok
             }

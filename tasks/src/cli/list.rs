@@ -1,8 +1,8 @@
 //! `deft list`.
 
 use super::Exit;
-use crate::docs::ItemDoc;
-use crate::registry::sections;
+use crate::docs::sections;
+use deft_framework::form::ItemDoc;
 
 /// How a field's Rust type is written in a file.
 fn ron_type(ty: &str) -> String {
@@ -13,56 +13,53 @@ fn ron_type(ty: &str) -> String {
     if let Some(inner) = ty.strip_prefix("Option<").and_then(|t| t.strip_suffix('>')) {
         return format!("{} or None", ron_type(inner));
     }
+    if let Some(inner) = ty.strip_prefix("Box<").and_then(|t| t.strip_suffix('>')) {
+        return ron_type(inner);
+    }
     match ty.as_str() {
         "f64" => "number".into(),
-        "u64" | "u8" => "whole number".into(),
+        "u64" | "u32" | "u16" | "u8" | "usize" => "whole number".into(),
         "String" => "\"text\"".into(),
+        "bool" => "true | false".into(),
         "(f64, f64, f64)" => "(x, y, z)".into(),
         "(f64, f64)" => "(x, y)".into(),
-        "NodeSpec" => "node".into(),
-        "PhaseSpec" => "Phase(...)".into(),
-        "TransitionSpec" => "(event, target)".into(),
+        // A combinator's children and a phase's transitions, in any vocabulary.
+        "N" | "NodeSpec" => "node".into(),
+        "PhaseForm<N, E>" => "Phase(...)".into(),
+        "(E, TargetForm)" => "(event, target)".into(),
         "PlantChoice" => "plant".into(),
-        "ObjectSpec" => "object".into(),
+        "ObjectForm" => "object".into(),
         "TaskSource" => "\"task file\" or Task(...)".into(),
         "Expectation" => "expectation".into(),
         "ThesisRowSpec" => "Thesis(...)".into(),
         "MetricSpec" => "metric".into(),
         "BandSpec" => "band".into(),
-        "ForceSourceSpec" => "Any | Wrist | AnyFinger | Finger(i)".into(),
+        "ForceSourceForm" => "Any | Wrist | AnyFinger | Finger(i)".into(),
         "FingerChoice" => "Any | Both | Finger(i)".into(),
         "SignalChoice" => "contact signal".into(),
         "StripChoice" => "All | Edges | Only([i, ...])".into(),
-        "bool" => "true | false".into(),
-        "u32" | "u16" | "usize" => "whole number".into(),
-        "ChannelSpec" => "signal".into(),
-        "EventKindSpec" => "event kind".into(),
-        "MethodSpec" => "Centroid | Thresholded | Peak | Ics".into(),
-        "StatisticSpec" => "Rms | Peak".into(),
-        "FingertipSpec" => "StressRateTip | TactileTip".into(),
-        "DriveSpec" => "Smooth | Geared".into(),
-        "FixtureSpec" => "fixture".into(),
-        "PinMotionSpec" => "Hold | Rotate(...)".into(),
-        "BoxRollSpec" => "Hold | Roll(...)".into(),
-        "RollProfileSpec" => "Triangle | Trapezoid".into(),
+        "Channel" => "signal".into(),
+        "EventKindName" => "event kind".into(),
+        "Method" => "Centroid | Thresholded | Peak | Ics".into(),
+        "Statistic" => "Rms | Peak".into(),
+        "FingertipChoice" => "StressRateTip | TactileTip".into(),
+        "DriveChoice" => "Smooth | Geared".into(),
+        "FixtureForm" => "fixture".into(),
+        "PinMotionForm" => "Hold | Rotate(...)".into(),
+        "BoxRollForm" => "Hold | Roll(...)".into(),
+        "RollProfileChoice" => "Triangle | Trapezoid".into(),
         other => other.into(),
     }
 }
 
-/// How a default value (Rust source text) is written in a file.
+/// How a default value (Rust source text) is written in a file: `Vec::new()` as `[]`,
+/// an enum value without its type (`Statistic::Rms` as `Rms`).
 fn ron_default(default: &str) -> String {
     match default {
         "Vec::new()" => "[]".into(),
-        "None" => "None".into(),
         "String::new()" => "\"\"".into(),
-        "StatisticSpec::Rms" => "Rms".into(),
-        "FingertipSpec::StressRateTip" => "StressRateTip".into(),
-        "DriveSpec::Smooth" => "Smooth".into(),
-        "FixtureSpec::Free" => "Free".into(),
-        "PinMotionSpec::Hold" | "BoxRollSpec::Hold" => "Hold".into(),
-        "RollProfileSpec::Triangle" => "Triangle".into(),
-        "Some(ObjectSpec::Box(BoxSpec::default()))" => "Box() (all defaults)".into(),
-        other => other.trim_start_matches("ForceSourceSpec::").into(),
+        d if d.starts_with("Some(ObjectForm::Box(") => "Box() (all defaults)".into(),
+        d => d.rsplit("::").next().unwrap_or(d).into(),
     }
 }
 
@@ -138,7 +135,9 @@ mod tests {
                 for f in item.fields {
                     let shown = ron_type(f.ty);
                     assert!(
-                        !shown.contains("Spec") && !shown.contains("::"),
+                        !["Spec", "Form", "Choice", "::", "<"]
+                            .iter()
+                            .any(|w| shown.contains(w)),
                         "{}.{}: {shown}",
                         item.name,
                         f.name

@@ -10,7 +10,7 @@ mod run;
 mod summary;
 mod test;
 
-pub use summary::number;
+pub use crate::format::number;
 
 use std::path::PathBuf;
 use std::process::ExitCode;

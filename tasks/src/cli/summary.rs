@@ -6,24 +6,7 @@ use std::path::Path;
 use serde_json::json;
 
 use crate::evaluate::RunReport;
-
-/// A number with about four significant digits, in plain notation when that reads well
-/// (0.0312, 2.2013, 786.3) and in scientific notation for small values (3.700e-5).
-pub fn number(x: f64) -> String {
-    if !x.is_finite() {
-        return format!("{x}");
-    }
-    let magnitude = x.abs();
-    if magnitude == 0.0 {
-        return "0".to_owned();
-    }
-    if (1e-3..1e5).contains(&magnitude) {
-        let decimals = (3 - magnitude.log10().floor() as i32).clamp(0, 6) as usize;
-        format!("{x:.decimals$}")
-    } else {
-        format!("{x:.3e}")
-    }
-}
+use crate::format::number;
 
 /// The text summary of `deft run`.
 pub fn text(path: &Path, r: &RunReport) -> String {
@@ -96,19 +79,4 @@ pub fn json(path: &Path, r: &RunReport) -> serde_json::Value {
         "thesis": r.thesis_rows,
         "passed": r.passed(),
     })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::number;
-
-    #[test]
-    fn numbers_keep_four_significant_digits() {
-        assert_eq!(number(2.20137), "2.201");
-        assert_eq!(number(0.0312345), "0.03123");
-        assert_eq!(number(786.34), "786.3");
-        assert_eq!(number(3.7e-5), "3.700e-5");
-        assert_eq!(number(0.0), "0");
-        assert_eq!(number(f64::NAN), "NaN");
-    }
 }

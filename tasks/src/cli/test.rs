@@ -16,6 +16,14 @@ pub fn test(paths: &[PathBuf]) -> Exit {
             return Exit::BadInput;
         }
     };
+    if scenarios.is_empty() {
+        let searched: Vec<String> = paths.iter().map(|p| p.display().to_string()).collect();
+        errln!(
+            "error: found no scenario (`*.scenario.ron`) under {}\n  = help: `deft test` runs scenario files; a task file is run through a scenario that names it",
+            searched.join(", ")
+        );
+        return Exit::BadInput;
+    }
     let (mut passed, mut failed, mut bad_input) = (0, 0, false);
     for (path, result) in scenarios.iter().zip(run_all(&scenarios)) {
         match result {

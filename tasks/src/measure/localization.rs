@@ -8,7 +8,7 @@ use deft_primitives::perception::localize::{DEFAULT_THRESHOLD_FRACTION, PeakShap
 use super::time_s;
 
 /// A contact localisation method.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Deserialize)]
 pub enum Method {
     /// Pressure centroid of the whole array (eq 3.2).
     Centroid,
@@ -21,7 +21,7 @@ pub enum Method {
 }
 
 /// Root-mean-square or largest error.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Deserialize)]
 pub enum Statistic {
     /// Root mean square.
     Rms,

@@ -6,14 +6,15 @@ use deft_plants::sensors::low_pass::LowPass2;
 use super::in_contact;
 
 /// A signal recorded in the trace, finger 0 unless it says otherwise.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Deserialize)]
 pub enum Channel {
     /// The finger force sensor (`contact_force_n`), N.
     ForceSensor,
     /// The skin accelerometer, m/s².
     Accelerometer,
-    /// The skin accelerometer through a 2-pole low pass at this corner, Hz (Fig 2.11b).
-    AccelerometerFiltered(f64),
+    /// The skin accelerometer through a 2-pole low pass at this corner, Hz (Fig 2.11b):
+    /// `AccelerometerFiltered(30.0)`.
+    AccelerometerFiltered(deft_framework::form::Positive),
     /// The largest |output| of the stress-rate strips, V.
     StressRate,
     /// The true normal contact force, N.
@@ -46,7 +47,7 @@ pub fn samples(rows: &[TraceRow], channel: Channel) -> Vec<f64> {
             })
             .collect(),
         Channel::TrueForce => rows.iter().map(|r| r.truth.contact_force_n[0]).collect(),
-        Channel::AccelerometerFiltered(corner_hz) => {
+        Channel::AccelerometerFiltered(deft_framework::form::Positive(corner_hz)) => {
             let raw = samples(rows, Channel::Accelerometer);
             let rate_hz = match rows {
                 [a, b, ..] if b.time_ns > a.time_ns => 1e9 / (b.time_ns - a.time_ns) as f64,

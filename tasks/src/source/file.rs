@@ -122,10 +122,7 @@ mod tests {
         let err = SourceFile::load(&path, MAX_SOURCE_BYTES).unwrap_err();
         assert_eq!(err.location, None);
         assert!(err.message.starts_with("cannot read this file: "), "{err}");
-        assert!(
-            err.to_string()
-                .contains(&format!("  --> {}", path.display()))
-        );
+        assert!(err.to_string().contains(&format!("--> {}", path.display())));
     }
 
     #[test]
@@ -156,7 +153,7 @@ mod tests {
         std::fs::remove_file(&path).unwrap();
         assert_eq!(err.message, "file is not valid UTF-8");
         assert_eq!(err.location, Some(Location::new(2, 13)));
-        assert_eq!(err.source_line.as_deref(), Some("  name: \"caf\u{fffd}\","));
+        assert_eq!(err.source_line(), Some("  name: \"caf\u{fffd}\","));
     }
 
     #[test]

@@ -23,7 +23,7 @@ pub(super) enum Bracket {
 pub(super) enum TokenKind {
     /// An identifier, including raw identifiers `r#name`, `true`, `inf`, ...
     Ident,
-    /// A string `"..."` or raw string `r#"..."#` (also `b"..."`, `br"..."`).
+    /// A string `"..."` or raw string `r#"..."#`.
     Str,
     /// A number or a character literal.
     Literal,
@@ -52,26 +52,6 @@ impl Token {
     /// The text of the token.
     pub fn text<'t>(&self, text: &'t str) -> &'t str {
         text.get(self.start..self.end).unwrap_or("")
-    }
-
-    /// For identifiers, the name without a raw `r#` prefix; for strings, the
-    /// text between the quotes (escapes are not processed); for anything
-    /// else, the token text.
-    pub fn name<'t>(&self, text: &'t str) -> &'t str {
-        let raw = self.text(text);
-        match self.kind {
-            TokenKind::Ident => raw.strip_prefix("r#").unwrap_or(raw),
-            TokenKind::Str => {
-                let s = raw.trim_start_matches('b').trim_start_matches('r');
-                let hashes = s.len() - s.trim_start_matches('#').len();
-                let s = &s[hashes..];
-                let s = s.strip_prefix('"').unwrap_or(s);
-                let closing = s.len() - s.trim_end_matches('#').len();
-                let s = &s[..s.len() - closing.min(hashes)];
-                s.strip_suffix('"').unwrap_or(s)
-            }
-            _ => raw,
-        }
     }
 }
 
@@ -210,22 +190,7 @@ impl Lexer<'_> {
                 self.quoted('\'');
                 TokenKind::Literal
             }
-            'b' if self.peek_nth(1) == Some('"') => {
-                self.bump();
-                self.quoted('"');
-                TokenKind::Str
-            }
-            'b' if self.peek_nth(1) == Some('\'') => {
-                self.bump();
-                self.quoted('\'');
-                TokenKind::Literal
-            }
-            'b' if self.peek_nth(1) == Some('r') && self.raw_string_hashes(1).is_some() => {
-                self.bump();
-                self.raw_string();
-                TokenKind::Str
-            }
-            'r' if self.raw_string_hashes(0).is_some() => {
+            'r' if self.raw_string_hashes().is_some() => {
                 self.raw_string();
                 TokenKind::Str
             }
@@ -270,9 +235,9 @@ impl Lexer<'_> {
         }
     }
 
-    /// If a raw string `r#*"` starts `skip` chars ahead, its number of `#`.
-    fn raw_string_hashes(&self, skip: usize) -> Option<usize> {
-        let mut chars = self.text[self.pos..].chars().skip(skip);
+    /// If a raw string `r#*"` starts here, its number of `#`.
+    fn raw_string_hashes(&self) -> Option<usize> {
+        let mut chars = self.text[self.pos..].chars();
         if chars.next() != Some('r') {
             return None;
         }
@@ -288,7 +253,7 @@ impl Lexer<'_> {
 
     /// A raw string `r#"..."#` starting at the `r`.
     fn raw_string(&mut self) {
-        let hashes = self.raw_string_hashes(0).unwrap_or(0);
+        let hashes = self.raw_string_hashes().unwrap_or(0);
         for _ in 0..hashes + 2 {
             self.bump();
         }
@@ -351,7 +316,7 @@ mod tests {
     #[test]
     fn tokens_of_a_small_document() {
         use TokenKind::*;
-        let text = "#![enable(implicit_some)]\n// hi\nFoo(a: -1.5e-3, /* x /* y */ ) */ b: [r#\"q)\"#, 'c', b\"z\"], c: {0x1F: r#type})";
+        let text = "#![enable(implicit_some)]\n// hi\nFoo(a: -1.5e-3, /* x /* y */ ) */ b: [r#\"q)\"#, 'c', \"z\"], c: {0x1F: r#type})";
         assert_eq!(
             kinds_and_texts(text),
             [
@@ -376,7 +341,7 @@ mod tests {
                 (Comma, ","),
                 (Literal, "'c'"),
                 (Comma, ","),
-                (Str, "b\"z\""),
+                (Str, "\"z\""),
                 (Close(Bracket::Square), "]"),
                 (Comma, ","),
                 (Ident, "c"),
@@ -407,16 +372,6 @@ mod tests {
     }
 
     #[test]
-    fn string_names() {
-        let text = r####""a\"b" r"c" r##"d"e"## b"f" br#"g"#"####;
-        let names: Vec<&str> = tokenize(text).iter().map(|t| t.name(text)).collect();
-        assert_eq!(names, ["a\\\"b", "c", "d\"e", "f", "g"]);
-        let text = "r#type plain";
-        let names: Vec<&str> = tokenize(text).iter().map(|t| t.name(text)).collect();
-        assert_eq!(names, ["type", "plain"]);
-    }
-
-    #[test]
     fn locations_count_lines_and_chars() {
         let text = "é(\n  /* c */ \"s\"\n)";
         let locs: Vec<Location> = tokenize(text).iter().map(|t| t.loc).collect();
@@ -434,7 +389,7 @@ mod tests {
     #[test]
     fn unterminated_things_do_not_panic() {
         for text in [
-            "\"abc", "r#\"abc", "/* /* */", "'", "b'", "\\", "r#", "br", "-", "é", "\"\\",
+            "\"abc", "r#\"abc", "/* /* */", "'", "\\", "r#", "-", "é", "\"\\",
         ] {
             let _ = tokenize(text);
         }

@@ -3,7 +3,8 @@
 //!
 //! * [`SourceFile`] loads a file (size limit, UTF-8 check);
 //! * [`Diagnostic`] is an error naming `file:line:column`, showing the
-//!   offending line with a caret and an optional help line;
+//!   offending line with a caret, other places with their labels and an
+//!   optional help line, rendered by `annotate-snippets` as rustc does;
 //! * [`from_ron_error_with`] turns ron's parse errors into diagnostics,
 //!   with "did you mean" suggestions from [`did_you_mean`];
 //! * [`SpanTree`] finds where a value starts from its path, for errors found
@@ -24,6 +25,7 @@
 //!   |
 //! 2 |     gain: -1.0,
 //!   |           ^
+//!   |
 //!   = help: use a gain of 0 or more"
 //! );
 //! ```

@@ -36,6 +36,7 @@
 
 use serde::de::DeserializeOwned;
 
+use deft_framework::form::FormError;
 use ron::error::{Error, Position, SpannedError};
 
 use super::diagnostic::Diagnostic;
@@ -116,8 +117,9 @@ pub fn from_ron_error(file: &SourceFile, err: &SpannedError) -> Diagnostic {
 ///   [`did_you_mean`]).
 /// * unknown field: "unknown field `x` in `Struct`", help likewise.
 /// * "missing field `x` in `Struct`", "duplicate field `x` in `Struct`".
-/// * custom errors (`Error::Message`, e.g. from `#[serde(try_from)]`):
-///   the message verbatim.
+/// * custom errors (`Error::Message`, e.g. from `#[serde(try_from)]` or a
+///   form's check): the message verbatim; a help after
+///   [`FormError::HELP_SEPARATOR`] becomes the help line.
 /// * everything else: ron's own message, with its first letter lowercased
 ///   as in rustc ("expected comma", "expected closing \`)\`"), plus a few
 ///   friendlier wordings and hints for common mistakes (a quoted variant
@@ -217,7 +219,20 @@ pub fn from_ron_error_with(file: &SourceFile, err: &SpannedError, kinds: &KindNa
             start,
             "unexpected text after the end of the top-level value".into(),
         ),
-        Error::Message(message) => at(start, message.clone()),
+        Error::Message(message) => {
+            // A check of a list or tuple runs once its closing bracket is read: point at
+            // the value it closes instead.
+            let closes = text[start.to_offset(text)..].starts_with([')', ']']);
+            let start = if closes {
+                start_of_closed(text, start, start)
+            } else {
+                start
+            };
+            match message.split_once(FormError::HELP_SEPARATOR) {
+                Some((message, help)) => at(start, message.to_owned()).with_help(help),
+                None => at(start, message.clone()),
+            }
+        }
         other => at(start, ron_message(other)),
     }
 }
@@ -404,6 +419,7 @@ error: unknown node `MakeContcat`
   |
 5 |         MakeContcat(speed: 0.004),
   |         ^
+  |
   = help: did you mean `MakeContact`?"
         );
     }
@@ -523,6 +539,32 @@ error: unknown node `MakeContcat`
         let d = diagnose(text);
         assert_eq!(d.message, "bad label \"abc\"");
         assert_eq!(d.location, Some(find(text, "\"abc")));
+    }
+
+    #[test]
+    fn form_errors_split_message_and_help() {
+        #[derive(Debug)]
+        struct Checked;
+        impl<'de> Deserialize<'de> for Checked {
+            fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Checked, D::Error> {
+                let v = f64::deserialize(d)?;
+                Err(
+                    FormError::new(format!("`gain` must not be negative, got {v}"))
+                        .with_help("use a gain of 0 or more")
+                        .into_de(),
+                )
+            }
+        }
+        let file = SourceFile::from_text("a.ron", "(gain:  -2.0)");
+        #[derive(Debug, Deserialize)]
+        #[allow(dead_code)]
+        struct Holder {
+            gain: Checked,
+        }
+        let d = from_source::<Holder>(&file, &ron::Options::default(), &KINDS).unwrap_err();
+        assert_eq!(d.message, "`gain` must not be negative, got -2");
+        assert_eq!(d.help.as_deref(), Some("use a gain of 0 or more"));
+        assert_eq!(d.location, Some(Location::new(1, 9)));
     }
 
     #[test]
@@ -652,7 +694,7 @@ error: unknown node `MakeContcat`
                 assert!(rendered.starts_with("error: "), "{rendered}");
                 let loc = d.location.expect("parse errors have a location");
                 assert!(loc.line >= 1 && loc.col >= 1);
-                assert_eq!(d.source_line.as_deref(), file.line(loc.line));
+                assert_eq!(d.source_line(), file.line(loc.line));
             }
             let _ = crate::source::SpanTree::parse(&text).locate(&[]);
         }

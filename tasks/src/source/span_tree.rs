@@ -10,13 +10,12 @@
 //! A path is a slice of [`PathSeg`]s applied from the top-level value:
 //!
 //! * `Field(name)` on a named struct `Name(a: 1, b: 2)` or `(a: 1)` selects
-//!   the value of field `name` (the first one, if it is repeated). On a map
-//!   `{k: v}` it selects the value whose key is the string `"name"` or the
-//!   bare token `name` (an identifier or a number written exactly so).
+//!   the value of field `name` (the first one, if it is repeated).
 //! * `Index(i)` on a list `[a, b]` selects element `i`. On a parenthesised
 //!   value with positional items (a tuple `(Done, "x")`, a tuple struct, a
-//!   newtype enum variant `Serial([...])`, `Some(x)`) it selects item `i`. On
-//!   a map it selects the value of the `i`-th entry.
+//!   newtype enum variant `Serial([...])`, `Some(x)`) it selects item `i`.
+//!
+//! Maps `{k: v}` are not looked into: deft's file formats have none.
 //!
 //! Two "see-through" rules let paths skip single-item wrappers such as
 //! `Some(...)` or newtype variants:
@@ -39,8 +38,7 @@
 //!
 //! The location of a value is the start of its first token: for
 //! `MakeContact(speed: 1.0)` the `M`, for `(Done, "x")` the `(`, for a field
-//! the value's first token rather than the field name (use
-//! [`SpanTree::locate_field_name`] for the name).
+//! the value's first token rather than the field name.
 //!
 //! # Tolerance
 //!
@@ -62,10 +60,9 @@ const MAX_DEPTH: usize = 128;
 /// One step of a path into a RON value: see the [module docs](self).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum PathSeg<'a> {
-    /// A named field of a struct, or a map entry with this key.
+    /// A named field of a struct.
     Field(&'a str),
-    /// A list element, a positional item of a tuple-like value, or the
-    /// `i`-th entry of a map.
+    /// A list element or a positional item of a tuple-like value.
     Index(usize),
 }
 
@@ -108,7 +105,8 @@ struct Node {
 
 #[derive(Clone, Debug)]
 enum Kind {
-    /// A single token (number, string, identifier) or a skipped value.
+    /// A single token (number, string, identifier) or a skipped value (a
+    /// map, or nested too deeply).
     Scalar,
     /// `(...)` or `Name(...)`: named fields and/or positional items.
     Paren {
@@ -117,17 +115,13 @@ enum Kind {
     },
     /// `[...]`
     List(Vec<usize>),
-    /// `{...}`
-    Map(Vec<Field>),
 }
 
-/// A struct field or a map entry.
+/// A struct field.
 #[derive(Clone, Debug)]
 struct Field {
-    /// The field name, or the key for a map entry whose key is a single
-    /// token (string contents, identifier or number text).
-    name: Option<String>,
-    name_loc: Location,
+    /// The field name, without a raw `r#` prefix.
+    name: String,
     value: usize,
 }
 
@@ -166,32 +160,13 @@ impl SpanTree {
             .map_or(Location::START, |(node, _)| self.nodes[node].loc)
     }
 
-    /// When the last step of `path` is a [`PathSeg::Field`], the location of
-    /// the field *name* (or of the map key) rather than of its value.
-    /// `None` if the last step is an index or the field does not exist.
-    ///
-    /// Which to use: point at the value ([`SpanTree::locate`]) when the
-    /// value is wrong (`gain: -1.0` with "gain must not be negative": the
-    /// caret lands on `-1.0`); point at the name when the field itself is
-    /// the problem ("`gain` has no effect in open loop", "field given twice").
-    pub fn locate_field_name(&self, path: &[PathSeg]) -> Option<Location> {
-        let (PathSeg::Field(name), parent) = path.split_last()? else {
-            return None;
-        };
-        let (node, matched) = self.walk(parent)?;
-        if matched != parent.len() {
-            return None;
-        }
-        self.field(node, name).map(|f| f.name_loc)
-    }
-
     /// Follows `path` as far as it goes: the last node reached and how many
     /// segments were matched. `None` if there is no top-level value.
     fn walk(&self, path: &[PathSeg]) -> Option<(usize, usize)> {
         let mut node = self.root?;
         for (matched, seg) in path.iter().enumerate() {
             let next = match *seg {
-                PathSeg::Field(name) => self.field(node, name).map(|f| f.value),
+                PathSeg::Field(name) => self.field(node, name),
                 PathSeg::Index(i) => self.index(node, i),
             };
             match next {
@@ -202,19 +177,16 @@ impl SpanTree {
         Some((node, path.len()))
     }
 
-    fn field(&self, node: usize, name: &str) -> Option<&Field> {
-        match &self.nodes[node].kind {
-            Kind::Paren { fields, items } => {
-                if let Some(field) = fields.iter().find(|f| f.name.as_deref() == Some(name)) {
-                    return Some(field);
-                }
-                match (fields.is_empty(), items.as_slice()) {
-                    (true, &[only]) => self.field(only, name),
-                    _ => None,
-                }
-            }
-            Kind::Map(entries) => entries.iter().find(|f| f.name.as_deref() == Some(name)),
-            Kind::Scalar | Kind::List(_) => None,
+    fn field(&self, node: usize, name: &str) -> Option<usize> {
+        let Kind::Paren { fields, items } = &self.nodes[node].kind else {
+            return None;
+        };
+        if let Some(field) = fields.iter().find(|f| f.name == name) {
+            return Some(field.value);
+        }
+        match (fields.is_empty(), items.as_slice()) {
+            (true, &[only]) => self.field(only, name),
+            _ => None,
         }
     }
 
@@ -228,7 +200,6 @@ impl SpanTree {
                 None => None,
             },
             Kind::List(items) => items.get(i).copied(),
-            Kind::Map(entries) => entries.get(i).map(|f| f.value),
             Kind::Scalar => None,
         }
     }
@@ -312,6 +283,10 @@ impl Parser<'_> {
                 self.pos += 1;
                 Kind::Scalar
             }
+            TokenKind::Open(Bracket::Curly) => {
+                self.skip_balanced();
+                Kind::Scalar
+            }
             TokenKind::Open(bracket) => self.container(bracket, depth),
             TokenKind::Close(_) | TokenKind::Comma | TokenKind::Colon | TokenKind::Other => {
                 return None;
@@ -353,29 +328,11 @@ impl Parser<'_> {
                 {
                     self.pos += 2;
                     if let Some(value) = self.value(depth + 1) {
+                        let name = token.text(self.text);
                         fields.push(Field {
-                            name: Some(token.name(self.text).to_owned()),
-                            name_loc: token.loc,
+                            name: name.strip_prefix("r#").unwrap_or(name).to_owned(),
                             value,
                         });
-                    }
-                }
-                _ if bracket == Bracket::Curly => {
-                    let key_start = self.pos;
-                    let key = self.value(depth + 1);
-                    let single_token = self.pos == key_start + 1;
-                    if key.is_none() {
-                        // Not a value: skip the stray token.
-                        self.pos += 1;
-                    } else if self.peek_kind(0) == Some(TokenKind::Colon) {
-                        self.pos += 1;
-                        if let Some(value) = self.value(depth + 1) {
-                            fields.push(Field {
-                                name: single_token.then(|| token.name(self.text).to_owned()),
-                                name_loc: token.loc,
-                                value,
-                            });
-                        }
                     }
                 }
                 _ => match self.value(depth + 1) {
@@ -387,8 +344,8 @@ impl Parser<'_> {
         }
         match bracket {
             Bracket::Paren => Kind::Paren { fields, items },
-            Bracket::Square => Kind::List(items),
-            Bracket::Curly => Kind::Map(fields),
+            // Maps never get here: `value` skips them.
+            Bracket::Square | Bracket::Curly => Kind::List(items),
         }
     }
 }
@@ -517,25 +474,6 @@ mod tests {
     }
 
     #[test]
-    fn field_names() {
-        let tree = SpanTree::parse(TASK);
-        assert_eq!(
-            tree.locate_field_name(&[Field("root"), Field("start")]),
-            Some(find(TASK, "start", 0))
-        );
-        assert_eq!(
-            tree.locate_field_name(&phase0(&[Field("run"), Index(1), Field("speed")])),
-            Some(find(TASK, "speed", 0))
-        );
-        assert_eq!(
-            tree.locate_field_name(&[Field("root"), Field("nope")]),
-            None
-        );
-        assert_eq!(tree.locate_field_name(&[Field("root"), Index(0)]), None);
-        assert_eq!(tree.locate_field_name(&[]), None);
-    }
-
-    #[test]
     fn comments_and_strings_with_brackets_do_not_confuse_it() {
         let text = r##"#![enable(implicit_some, unwrap_newtypes)]
 // a comment with ( and [
@@ -543,7 +481,6 @@ Scenario( /* nested /* ( ] */ still a comment ) */
     title: r#"a raw ")( string"#,
     note: "escaped \" quote ) and ( parens",
     c: ')',
-    bytes: b"(",
     gains: { "kp": 1.0, ki: -0.5e-3, 3: inf, (1, 2): NaN },
     list: [1_000, 0x1F, +2, ],
     opt: Some([A(), B()]),
@@ -557,19 +494,9 @@ Scenario( /* nested /* ( ] */ still a comment ) */
             Some(find(text, "\"escaped", 0))
         );
         assert_eq!(tree.locate(&[Field("c")]), Some(find(text, "')'", 0)));
-        assert_eq!(
-            tree.locate(&[Field("bytes")]),
-            Some(find(text, "b\"(\"", 0))
-        );
-        let gains = |seg| tree.locate(&[Field("gains"), seg]);
-        assert_eq!(gains(Field("kp")), Some(find(text, "1.0", 0)));
-        assert_eq!(gains(Field("ki")), Some(find(text, "-0.5e-3", 0)));
-        assert_eq!(gains(Field("3")), Some(find(text, "inf", 0)));
-        assert_eq!(gains(Index(3)), Some(find(text, "NaN", 0)));
-        assert_eq!(
-            tree.locate_field_name(&[Field("gains"), Field("ki")]),
-            Some(find(text, "ki", 0))
-        );
+        // Maps are skipped whole.
+        assert_eq!(tree.locate(&[Field("gains")]), Some(find(text, "{", 0)));
+        assert_eq!(tree.locate(&[Field("gains"), Field("kp")]), None);
         assert_eq!(
             tree.locate(&[Field("list"), Index(1)]),
             Some(find(text, "0x1F", 0))
@@ -605,10 +532,6 @@ Scenario( /* nested /* ( ] */ still a comment ) */
         assert_eq!(
             tree.locate(&[Index(1), Field("gain")]),
             Some(find(text, "2.0", 0))
-        );
-        assert_eq!(
-            tree.locate_field_name(&[Index(1), Field("gain")]),
-            Some(find(text, "gain", 0))
         );
         // A wrapper around a non-list does not see through for indices.
         assert_eq!(tree.locate(&[Index(1), Index(1)]), None);
@@ -649,7 +572,6 @@ Scenario( /* nested /* ( ] */ still a comment ) */
             let tree = SpanTree::parse(text);
             let _ = tree.locate(&[Field("a"), Index(0), Index(1)]);
             let _ = tree.locate_prefix(&[Index(0), Index(0), Index(0)]);
-            let _ = tree.locate_field_name(&[Field("a")]);
         }
         // Mismatched brackets: a closer matching an enclosing container
         // ends the inner one; one matching nothing is skipped.

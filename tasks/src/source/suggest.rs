@@ -9,24 +9,26 @@ const MAX_LISTED: usize = 12;
 
 /// The candidates closest to `found`, best first.
 ///
-/// A candidate is close when its edit distance to `found` (Damerau–Levenshtein,
+/// A candidate is close when its edit distance to `found` ([`strsim::osa_distance`]: Damerau–Levenshtein,
 /// optimal-string-alignment variant: insertions, deletions, substitutions and
 /// swaps of two adjacent characters each cost 1), compared case-insensitively,
 /// is at most `max(2, len / 3)` where `len` is the number of characters of
 /// `found`. Results are sorted by distance, then by name, without duplicates,
 /// and there are at most 3 of them.
 pub fn nearest<'a>(found: &str, candidates: &[&'a str]) -> Vec<&'a str> {
-    let found: Vec<char> = found.chars().flat_map(char::to_lowercase).collect();
-    let threshold = (found.len() / 3).max(2);
+    let found = found.to_lowercase();
+    let found_len = found.chars().count();
+    let threshold = (found_len / 3).max(2);
     let mut near: Vec<(usize, &'a str)> = candidates
         .iter()
         .filter_map(|&candidate| {
-            let lower: Vec<char> = candidate.chars().flat_map(char::to_lowercase).collect();
-            // The distance is at least the difference in length.
-            if lower.len().abs_diff(found.len()) > threshold {
+            let lower = candidate.to_lowercase();
+            // The distance is at least the difference in length: skip the
+            // quadratic distance for names that cannot be near.
+            if lower.chars().count().abs_diff(found_len) > threshold {
                 return None;
             }
-            let distance = edit_distance(&found, &lower);
+            let distance = strsim::osa_distance(&found, &lower);
             (distance <= threshold).then_some((distance, candidate))
         })
         .collect();
@@ -71,38 +73,12 @@ fn join_or(names: &[&str]) -> String {
     }
 }
 
-/// Optimal-string-alignment distance between `a` and `b`.
-fn edit_distance(a: &[char], b: &[char]) -> usize {
-    // Three rolling rows: two rows back (for swaps), previous, current.
-    let mut before: Vec<usize> = vec![0; b.len() + 1];
-    let mut previous: Vec<usize> = (0..=b.len()).collect();
-    let mut current: Vec<usize> = vec![0; b.len() + 1];
-    for i in 1..=a.len() {
-        current[0] = i;
-        for j in 1..=b.len() {
-            let cost = usize::from(a[i - 1] != b[j - 1]);
-            let mut best = (previous[j] + 1)
-                .min(current[j - 1] + 1)
-                .min(previous[j - 1] + cost);
-            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
-                best = best.min(before[j - 2] + 1);
-            }
-            current[j] = best;
-        }
-        std::mem::swap(&mut before, &mut previous);
-        std::mem::swap(&mut previous, &mut current);
-    }
-    previous[b.len()]
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn dist(a: &str, b: &str) -> usize {
-        let a: Vec<char> = a.chars().collect();
-        let b: Vec<char> = b.chars().collect();
-        edit_distance(&a, &b)
+        strsim::osa_distance(a, b)
     }
 
     #[test]

@@ -1,9 +1,12 @@
 //! Expectations a scenario checks after its run, and the thesis rows it reproduces.
 
-use serde::Deserialize;
+use deft_framework::form::check::{non_empty, non_negative, positive};
+use deft_framework::form::{FormError, NonNegative, Positive};
+use serde::{Deserialize, Deserializer};
 
-use crate::check::{Check, Checker, non_empty, non_negative, positive};
-use crate::ron_struct;
+use super::EventKindName;
+use crate::measure::localization::{Method, Statistic};
+use crate::measure::signals::Channel;
 
 /// One expectation about a run's outcome or metrics.
 #[derive(Clone, Debug, PartialEq, Deserialize)]
@@ -17,22 +20,22 @@ pub enum Expectation {
     /// The phase with this name was entered: `PhaseReached("lift")`.
     PhaseReached(String),
     /// The run ended within this many seconds: `FinishedWithin(5.0)`.
-    FinishedWithin(f64),
+    FinishedWithin(Positive),
     /// The peak net force the hand applied to the object stayed below this, N.
-    PeakObjectForceBelow(f64),
+    PeakObjectForceBelow(NonNegative),
     /// The peak net torque the hand applied to the object stayed below this, N·m.
-    PeakObjectTorqueBelow(f64),
+    PeakObjectTorqueBelow(NonNegative),
     /// The peak grasp force (mean of both fingers) stayed below this, N.
-    PeakGraspForceBelow(f64),
+    PeakGraspForceBelow(NonNegative),
     /// See [`FinalGraspForceSpec`].
     FinalGraspForce(FinalGraspForceSpec),
     /// The object rose at least this far, m.
-    ObjectLiftedAbove(f64),
+    ObjectLiftedAbove(NonNegative),
     /// See [`MetricBandSpec`].
     Metric(MetricBandSpec),
 }
 
-ron_struct! {
+deft_framework::form! {
     /// The grasp force (mean of both fingers' true normal forces) at the end of the run
     /// is within `tolerance` of `target`.
     FinalGraspForceSpec as "FinalGraspForce" {
@@ -45,7 +48,7 @@ ron_struct! {
     }
 }
 
-ron_struct! {
+deft_framework::form! {
     /// Any metric inside a band: `Metric(metric: PeakObjectForce, band: AtMost(0.8))`.
     MetricBandSpec as "Metric" {
         /// What is measured.
@@ -75,7 +78,7 @@ pub enum MetricSpec {
     /// Object yaw at the last tick, degrees.
     FinalObjectYaw,
     /// The true normal force when the event first fired, N: `TrueForceAtEvent(Contact)`.
-    TrueForceAtEvent(EventKindSpec),
+    TrueForceAtEvent(EventKindName),
     /// Peak true normal contact force, N.
     PeakTrueForce,
     /// Peak |signal| while nothing is touched (after `settle`), in the channel's unit.
@@ -85,7 +88,7 @@ pub enum MetricSpec {
     /// RMS of the signal before `until`, with the rig at rest: its own noise.
     RestRms(RestWindowSpec),
     /// Peak |signal| while in contact: `ContactPeak(StressRate)`.
-    ContactPeak(ChannelSpec),
+    ContactPeak(Channel),
     /// Contact peak over free-motion RMS.
     SignalToNoise(SignalWindowSpec),
     /// See [`SaturationSpec`].
@@ -100,66 +103,33 @@ pub enum MetricSpec {
     Ratio(Box<MetricSpec>, Box<MetricSpec>),
 }
 
-/// A recorded signal (finger 0).
-#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
-pub enum ChannelSpec {
-    /// The finger force sensor, N.
-    ForceSensor,
-    /// The skin accelerometer, m/s².
-    Accelerometer,
-    /// The skin accelerometer through a 2-pole low pass at this corner, Hz:
-    /// `AccelerometerFiltered(30.0)`.
-    AccelerometerFiltered(f64),
-    /// The largest |output| of the stress-rate strips, V.
-    StressRate,
-    /// The true normal contact force, N.
-    TrueForce,
-}
-
-/// An event, by kind.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
-pub enum EventKindSpec {
-    /// A node reported done.
-    Done,
-    /// A contact was detected.
-    Contact,
-    /// A break of contact was detected.
-    BreakContact,
-    /// Incipient slip was detected.
-    Slip,
-    /// A force limit was exceeded.
-    ForceAbove,
-    /// A timeout fired.
-    After,
-}
-
-ron_struct! {
+deft_framework::form! {
     /// A signal outside contact: `(channel: ForceSensor, settle: 0.05)`.
     SignalWindowSpec as "SignalWindow" {
         /// The signal.
-        channel: ChannelSpec,
+        channel: Channel,
         /// Start-up time left out, s.
         #[check(non_negative)]
         settle: f64 = 0.0,
     }
 }
 
-ron_struct! {
+deft_framework::form! {
     /// A signal at rest, before the rig moves.
     RestWindowSpec as "RestWindow" {
         /// The signal.
-        channel: ChannelSpec,
+        channel: Channel,
         /// End of the rest window, s.
         #[check(positive)]
         until: f64 = 0.05,
     }
 }
 
-ron_struct! {
+deft_framework::form! {
     /// Fraction of free-motion samples at or beyond an A/D range (Fig 2.10b).
     SaturationSpec as "SaturatedFraction" {
         /// The signal.
-        channel: ChannelSpec,
+        channel: Channel,
         /// The range, in the channel's unit.
         #[check(positive)]
         level: f64,
@@ -169,7 +139,7 @@ ron_struct! {
     }
 }
 
-ron_struct! {
+deft_framework::form! {
     /// The longest time by which a stress-rate strip first exceeded `threshold` before
     /// the object slid (moved 0.1 mm), counted from entering `after_phase`, s (Fig 2.15).
     SlipLeadSpec as "SlipLead" {
@@ -181,25 +151,26 @@ ron_struct! {
     }
 }
 
-ron_struct! {
+deft_framework::form! {
     /// Peak |output| of some stress-rate strips from entering `after_phase`, V (strips out
     /// of contact stay quiet).
     StripPeakSpec as "StripPeak" {
         /// The strips, 0 to 3.
+        #[check(strips_exist)]
         strips: Vec<u8>,
         /// The phase whose entry starts the window ("" for the whole run).
         after_phase: String = String::new(),
     }
 }
 
-ron_struct! {
+deft_framework::form! {
     /// A localisation method's error against the true contact, along the fingertip
     /// surface, m (Table 3.1).
     LocalizationSpec as "LocalizationError" {
         /// `Centroid`, `Thresholded`, `Peak` or `Ics`.
-        method: MethodSpec,
+        method: Method,
         /// `Rms` or `Peak`.
-        statistic: StatisticSpec = StatisticSpec::Rms,
+        statistic: Statistic = Statistic::Rms,
         /// Time before which errors are left out (initial contact), s.
         #[check(non_negative)]
         after: f64 = 0.0,
@@ -209,30 +180,8 @@ ron_struct! {
     }
 }
 
-/// A localisation method.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
-pub enum MethodSpec {
-    /// Pressure centroid of the whole array (eq 3.2).
-    Centroid,
-    /// Centroid of the elements at ≥ 50 % of the maximum.
-    Thresholded,
-    /// Quadratic peak interpolation.
-    Peak,
-    /// Intrinsic contact sensing (eq 3.7).
-    Ics,
-}
-
-/// Root-mean-square or largest error.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
-pub enum StatisticSpec {
-    /// Root mean square.
-    Rms,
-    /// Largest absolute error.
-    Peak,
-}
-
 /// Where a measured value must land.
-#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum BandSpec {
     /// `Between(min, max)`, inclusive.
     Between(f64, f64),
@@ -263,7 +212,7 @@ impl std::fmt::Display for BandSpec {
     }
 }
 
-ron_struct! {
+deft_framework::form! {
     /// A thesis result this scenario reproduces: one row of `deft reproduce`.
     ThesisRowSpec as "Thesis" {
         /// Figure or table as the thesis writes it (`Fig 4.7`, `Table 3.1`).
@@ -282,92 +231,56 @@ ron_struct! {
     }
 }
 
-impl Check for Expectation {
-    fn check(&self, c: &mut Checker) {
-        match self {
-            Expectation::FinishedWithin(x) => c.index(0, |c| {
-                x.check(c);
-                positive(x, c)
-            }),
-            Expectation::PeakObjectForceBelow(x)
-            | Expectation::PeakObjectTorqueBelow(x)
-            | Expectation::PeakGraspForceBelow(x)
-            | Expectation::ObjectLiftedAbove(x) => c.index(0, |c| {
-                x.check(c);
-                non_negative(x, c)
-            }),
-            Expectation::FinalGraspForce(s) => s.check(c),
-            Expectation::Metric(s) => s.check(c),
-            Expectation::Succeeded
-            | Expectation::Failed
-            | Expectation::TimedOut
-            | Expectation::PhaseReached(_) => {}
-        }
+/// `#[check(strips_exist)]`: every strip index names one of the four strips.
+fn strips_exist(_: &'static str, strips: &[u8]) -> Result<(), FormError> {
+    match strips
+        .iter()
+        .find(|&&i| usize::from(i) >= deft_framework::N_STRESS_STRIPS)
+    {
+        Some(strip) => Err(FormError::new(format!(
+            "there is no strip {strip}: strips are 0 to 3"
+        ))),
+        None => Ok(()),
     }
 }
 
-impl Check for MetricSpec {
-    fn check(&self, c: &mut Checker) {
-        match self {
-            MetricSpec::FreeMotionPeak(s)
-            | MetricSpec::FreeMotionRms(s)
-            | MetricSpec::SignalToNoise(s) => s.check(c),
-            MetricSpec::RestRms(s) => s.check(c),
-            MetricSpec::ContactPeak(s) => c.index(0, |c| s.check(c)),
-            MetricSpec::SaturatedFraction(s) => s.check(c),
-            MetricSpec::SlipLead(s) => s.check(c),
-            MetricSpec::StripPeak(s) => {
-                s.check(c);
-                c.field("strips", |c| {
-                    for (i, &strip) in s.strips.iter().enumerate() {
-                        if usize::from(strip) >= deft_framework::N_STRESS_STRIPS {
-                            c.index(i, |c| {
-                                c.error(
-                                    format!("there is no strip {strip}: strips are 0 to 3"),
-                                    None,
-                                )
-                            });
-                        }
-                    }
-                });
-            }
-            MetricSpec::LocalizationError(s) => s.check(c),
-            MetricSpec::Ratio(a, b) => {
-                c.index(0, |c| a.check(c));
-                c.index(1, |c| b.check(c));
-            }
-            _ => {}
+/// How a band is written; [`BandSpec`] checks it is not empty as it is read.
+#[derive(Deserialize)]
+#[serde(rename = "BandSpec")]
+enum BandForm {
+    Between(f64, f64),
+    AtMost(f64),
+    AtLeast(f64),
+}
+
+impl<'de> Deserialize<'de> for BandSpec {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let band = match BandForm::deserialize(d)? {
+            BandForm::Between(lo, hi) => BandSpec::Between(lo, hi),
+            BandForm::AtMost(hi) => BandSpec::AtMost(hi),
+            BandForm::AtLeast(lo) => BandSpec::AtLeast(lo),
+        };
+        let (lo, hi) = match band {
+            BandSpec::Between(lo, hi) => (lo, hi),
+            BandSpec::AtMost(x) | BandSpec::AtLeast(x) => (x, x),
+        };
+        deft_framework::form::check::finite("band", &lo)
+            .and_then(|()| deft_framework::form::check::finite("band", &hi))
+            .map_err(FormError::into_de)?;
+        if lo > hi {
+            return Err(
+                FormError::new(format!("empty band: min {lo} is above max {hi}")).into_de(),
+            );
         }
+        Ok(band)
     }
 }
 
-impl Check for ChannelSpec {
-    fn check(&self, c: &mut Checker) {
-        if let ChannelSpec::AccelerometerFiltered(hz) = self {
-            c.index(0, |c| {
-                hz.check(c);
-                positive(hz, c)
-            });
-        }
-    }
-}
-
-macro_rules! check_nothing {
-    ($($t:ty),*) => { $( impl Check for $t { fn check(&self, _: &mut Checker) {} } )* };
-}
-check_nothing!(MethodSpec, StatisticSpec, EventKindSpec);
-
-impl Check for BandSpec {
-    fn check(&self, c: &mut Checker) {
-        match *self {
-            BandSpec::Between(lo, hi) => {
-                c.index(0, |c| lo.check(c));
-                c.index(1, |c| hi.check(c));
-                if lo > hi {
-                    c.error(format!("empty band: min {lo} is above max {hi}"), None);
-                }
-            }
-            BandSpec::AtMost(x) | BandSpec::AtLeast(x) => c.index(0, |c| x.check(c)),
-        }
-    }
-}
+deft_framework::form_value!(
+    Expectation,
+    MetricSpec,
+    BandSpec,
+    Channel,
+    Method,
+    Statistic
+);

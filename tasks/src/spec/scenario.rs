@@ -1,14 +1,14 @@
 //! The scenario file format.
 
+use deft_framework::form::check::{non_empty, positive};
+use deft_framework::form::{FormError, FormValue};
 use serde::Deserialize;
 
+use super::PlantChoice;
 use super::expect::{Expectation, ThesisRowSpec};
-use super::plant::PlantChoice;
 use super::task::TaskSpec;
-use crate::check::{Check, Checker, non_empty, positive};
-use crate::ron_struct;
 
-ron_struct! {
+deft_framework::form! {
     /// A scenario: a task bound to a plant and its world, a seed, a duration, and what
     /// the run must show.
     ScenarioSpec as "Scenario" {
@@ -65,11 +65,11 @@ impl<'de> Deserialize<'de> for TaskSource {
     }
 }
 
-impl Check for TaskSource {
-    fn check(&self, c: &mut Checker) {
+impl FormValue for TaskSource {
+    fn check_value(&self, name: &'static str) -> Result<(), FormError> {
         match self {
-            TaskSource::File(path) => non_empty(path, c),
-            TaskSource::Inline(task) => task.check(c),
+            TaskSource::File(path) => non_empty(name, path),
+            TaskSource::Inline(_) => Ok(()),
         }
     }
 }

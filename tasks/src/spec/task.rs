@@ -1,10 +1,10 @@
 //! The task file format.
 
-use super::node::NodeSpec;
-use crate::check::non_empty;
-use crate::ron_struct;
+use deft_framework::form::check::non_empty;
 
-ron_struct! {
+use super::NodeSpec;
+
+deft_framework::form! {
     /// A task: what to do, independent of the plant. Usually its root is a `Phases`.
     TaskSpec as "Task" {
         /// The task's name.

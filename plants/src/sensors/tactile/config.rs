@@ -4,6 +4,8 @@
 use serde::Serialize;
 use thiserror::Error;
 
+use crate::config_check::{InvalidField, non_negative, positive, reject, within};
+
 use deft_framework::{
     Nanos, SampleRate, TACTILE_COLS, TACTILE_ROWS, hertz_to_period, seconds_to_nanos,
 };
@@ -167,9 +169,13 @@ impl TactileArrayConfig {
 
     /// Checks every field, naming the first offending one.
     pub fn validate(&self) -> Result<(), TactileConfigError> {
+        Ok(self.check_fields()?)
+    }
+
+    fn check_fields(&self) -> Result<(), InvalidField> {
         positive("pitch_m", self.pitch_m)?;
         positive("core_diameter_m", self.core_diameter_m)?;
-        at_least("sensor_thickness_m", self.sensor_thickness_m, 0.0)?;
+        non_negative("sensor_thickness_m", self.sensor_thickness_m)?;
         positive("skin_thickness_m", self.skin_thickness_m)?;
         positive("skin_modulus_pa", self.skin_modulus_pa)?;
         within("skin_poisson_ratio", self.skin_poisson_ratio, 0.0, 0.5)?;
@@ -186,42 +192,42 @@ impl TactileArrayConfig {
             0.0,
             0.25,
         )?;
-        at_least("strip_shear_pickup", self.strip_shear_pickup, 0.0)?;
+        non_negative("strip_shear_pickup", self.strip_shear_pickup)?;
         positive("scan_rate_hz", self.scan_rate_hz)?;
         if hertz_to_period(self.scan_rate_hz).is_none() {
-            return reject(
+            reject(
                 "scan_rate_hz",
                 self.scan_rate_hz,
                 "must give a period of at least 1 ns",
-            );
+            )?;
         }
-        at_least("latency_s", self.latency_s, 0.0)?;
+        non_negative("latency_s", self.latency_s)?;
         if seconds_to_nanos(self.latency_s).is_none() {
-            return reject("latency_s", self.latency_s, "is too large");
+            reject("latency_s", self.latency_s, "is too large")?;
         }
         positive("gain_pa_per_v", self.gain_pa_per_v)?;
         within("gain_spread_fraction", self.gain_spread_fraction, 0.0, 0.3)?;
-        at_least("baseline_v", self.baseline_v, 0.0)?;
-        at_least("baseline_spread_v", self.baseline_spread_v, 0.0)?;
-        at_least("noise_sigma_v", self.noise_sigma_v, 0.0)?;
+        non_negative("baseline_v", self.baseline_v)?;
+        non_negative("baseline_spread_v", self.baseline_spread_v)?;
+        non_negative("noise_sigma_v", self.noise_sigma_v)?;
         if !(1..=24).contains(&self.adc_bits) {
-            return reject("adc_bits", self.adc_bits, "must be 1 to 24");
+            reject("adc_bits", self.adc_bits, "must be 1 to 24")?;
         }
         positive("adc_range_v", self.adc_range_v)?;
         if self.baseline_v + 2.5 * self.baseline_spread_v >= self.adc_range_v {
-            return reject(
+            reject(
                 "baseline_v",
                 self.baseline_v,
                 "plus 2.5 baseline_spread_v must lie below adc_range_v",
-            );
+            )?;
         }
         positive("calibration_pressure_pa", self.calibration_pressure_pa)?;
         if self.calibration_scans == 0 {
-            return reject(
+            reject(
                 "calibration_scans",
                 self.calibration_scans,
                 "must be at least 1",
-            );
+            )?;
         }
         Ok(())
     }
@@ -239,43 +245,13 @@ pub struct TactileConfigError {
     pub requirement: &'static str,
 }
 
-pub(crate) fn reject<T: std::fmt::Debug>(
-    field: &'static str,
-    value: T,
-    requirement: &'static str,
-) -> Result<(), TactileConfigError> {
-    Err(TactileConfigError {
-        field,
-        value: format!("{value:?}"),
-        requirement,
-    })
-}
-
-pub(crate) fn positive(field: &'static str, value: f64) -> Result<(), TactileConfigError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        reject(field, value, "must be finite and positive")
-    }
-}
-
-fn at_least(field: &'static str, value: f64, min: f64) -> Result<(), TactileConfigError> {
-    if value.is_finite() && value >= min {
-        Ok(())
-    } else {
-        reject(field, value, "must be finite and not negative")
-    }
-}
-
-fn within(field: &'static str, value: f64, min: f64, max: f64) -> Result<(), TactileConfigError> {
-    if value.is_finite() && (min..=max).contains(&value) {
-        Ok(())
-    } else {
-        reject(
-            field,
-            value,
-            "is outside its allowed range (see the field's docs)",
-        )
+impl From<InvalidField> for TactileConfigError {
+    fn from(e: InvalidField) -> Self {
+        TactileConfigError {
+            field: e.field,
+            value: e.value,
+            requirement: e.requirement,
+        }
     }
 }
 

@@ -34,7 +34,8 @@
 //! the sensor surface: the patch's arc extent on the outer surface is scaled by
 //! `r_sensor/R` (radial spreading keeps angles).
 
-use super::config::{TactileConfigError, positive, reject};
+use super::config::TactileConfigError;
+use crate::config_check::{InvalidField, positive, reject};
 
 /// How an object's surface meets the fingertip.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -79,6 +80,10 @@ impl ContactShape {
     /// Checks the shape's dimensions (plants check their objects' shapes when built;
     /// the array skips a contact whose shape is invalid).
     pub fn validate(&self) -> Result<(), TactileConfigError> {
+        Ok(self.check_fields()?)
+    }
+
+    fn check_fields(&self) -> Result<(), InvalidField> {
         match *self {
             ContactShape::Point {
                 radius_arc_m,
@@ -90,7 +95,7 @@ impl ContactShape {
             ContactShape::Line { length_m, radius_m } => {
                 positive("shape.length_m", length_m)?;
                 if radius_m.is_nan() || radius_m <= 0.0 {
-                    return reject("shape.radius_m", radius_m, "must be positive (or infinite)");
+                    reject("shape.radius_m", radius_m, "must be positive (or infinite)")?;
                 }
                 Ok(())
             }

@@ -369,7 +369,7 @@ struct CentredContact {
 
 impl Detector for CentredContact {
     fn kind(&self) -> EventKind {
-        EventKind::Contact
+        EventKind::new("CentredContact")
     }
     fn detect(&mut self, ctx: &TickContext, _: Status) -> bool {
         self.localizer

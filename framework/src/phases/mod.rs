@@ -1,8 +1,14 @@
 //! `Phases`: the event-driven phase machine of §1.2 and §4.2.2 (approach, load,
 //! manipulate, insert, …), with whole-task guards.
 
+mod form;
+mod graph;
+
+pub use form::{PhaseForm, PhasesForm, TargetForm};
+
 use crate::effort::Effort;
-use crate::events::{Detector, EventMask};
+use crate::event_kind::{EventKind, EventSet};
+use crate::events::Detector;
 use crate::needs::Needs;
 use crate::node::{Node, Status, TickContext};
 
@@ -114,10 +120,7 @@ impl Phases {
         }
         let handles_failure = phases
             .iter()
-            .map(|p| {
-                p.on.iter()
-                    .any(|t| t.detector.kind() == crate::events::EventKind::Failed)
-            })
+            .map(|p| p.on.iter().any(|t| t.detector.kind() == EventKind::FAILED))
             .collect();
         Ok(Phases {
             phases,
@@ -148,12 +151,12 @@ impl Phases {
     /// Asks every detector (guards first); returns the first target that fired.
     fn detect(&mut self, ctx: &TickContext) -> Option<Target> {
         let status = self.last_status;
-        let mut fired = EventMask::EMPTY;
+        let mut fired = EventSet::EMPTY;
         let mut first = None;
         let phase = &mut self.phases[self.active];
         for t in self.guards.iter_mut().chain(phase.on.iter_mut()) {
             if t.detector.detect(ctx, status) {
-                fired = fired.union(EventMask::of(t.detector.kind()));
+                fired.insert(t.detector.kind());
                 first.get_or_insert(t.target);
             }
         }

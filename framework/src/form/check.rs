@@ -1,0 +1,115 @@
+//! The checks a form's fields name in `#[check(...)]`. Each takes the field's name as
+//! the file writes it (for the message) and its value, and runs while the file is read,
+//! so ron reports the error at the value's line and column.
+
+use super::error::FormError;
+
+/// Every number must be finite (applied to every number of every form).
+pub fn finite(name: &'static str, x: &f64) -> Result<(), FormError> {
+    if x.is_finite() {
+        Ok(())
+    } else {
+        Err(
+            FormError::new(format!("`{name}` is {x}: every number must be finite"))
+                .with_help("write a finite number in SI units"),
+        )
+    }
+}
+
+/// `#[check(positive)]`: the number must be > 0.
+pub fn positive(name: &'static str, x: &f64) -> Result<(), FormError> {
+    if *x > 0.0 || !x.is_finite() {
+        Ok(())
+    } else {
+        Err(FormError::new(format!(
+            "`{name}` must be greater than 0, got {x}"
+        )))
+    }
+}
+
+/// `#[check(positive_if_set)]`: an optional number, if given, must be > 0.
+pub fn positive_if_set(name: &'static str, x: &Option<f64>) -> Result<(), FormError> {
+    x.as_ref().map_or(Ok(()), |x| positive(name, x))
+}
+
+/// `#[check(non_negative)]`: the number must be ≥ 0.
+pub fn non_negative(name: &'static str, x: &f64) -> Result<(), FormError> {
+    if *x >= 0.0 || !x.is_finite() {
+        return Ok(());
+    }
+    let e = FormError::new(format!("`{name}` must not be negative, got {x}"));
+    Err(if name.contains("gain") {
+        e.with_help("a negative gain drives away from the goal")
+    } else {
+        e
+    })
+}
+
+/// `#[check(non_empty)]`: the text must not be empty.
+pub fn non_empty(name: &'static str, s: &str) -> Result<(), FormError> {
+    if s.trim().is_empty() {
+        Err(FormError::new(format!("`{name}` must not be empty")))
+    } else {
+        Ok(())
+    }
+}
+
+/// `#[check(nonzero_vector)]`: a direction must have a length.
+pub fn nonzero_vector(name: &'static str, v: &(f64, f64, f64)) -> Result<(), FormError> {
+    let norm = (v.0 * v.0 + v.1 * v.1 + v.2 * v.2).sqrt();
+    if norm.is_finite() && norm < 1e-9 {
+        Err(FormError::new(format!(
+            "`{name}` must be a non-zero direction"
+        )))
+    } else {
+        Ok(())
+    }
+}
+
+/// `#[check(magnitude_at_most(limit))]`: the number must lie in [−limit, limit].
+pub fn magnitude_at_most(limit: f64) -> impl Fn(&'static str, &f64) -> Result<(), FormError> {
+    move |name, x| {
+        if x.is_finite() && x.abs() > limit {
+            Err(FormError::new(format!(
+                "`{name}` must lie between -{limit} and {limit}, got {x}"
+            )))
+        } else {
+            Ok(())
+        }
+    }
+}
+
+/// `#[check(at_most(limit))]`: the number must be ≤ `limit`.
+pub fn at_most(limit: f64) -> impl Fn(&'static str, &f64) -> Result<(), FormError> {
+    move |name, x| {
+        if x.is_finite() && *x > limit {
+            Err(FormError::new(format!(
+                "`{name}` must be at most {limit}, got {x}"
+            )))
+        } else {
+            Ok(())
+        }
+    }
+}
+
+/// `#[check(duration)]`: a time span of at most an hour, s.
+pub fn duration(name: &'static str, x: &f64) -> Result<(), FormError> {
+    non_negative(name, x)?;
+    at_most(3600.0)(name, x)
+}
+
+/// `#[check(index_below(n, "finger", "fingers are 0 and 1"))]`-style checks are
+/// written with this: the index must be below `n`.
+pub fn index_below(
+    n: usize,
+    what: &'static str,
+    which: &'static str,
+) -> impl Fn(&'static str, &u8) -> Result<(), FormError> {
+    move |_, i| {
+        if usize::from(*i) < n {
+            Ok(())
+        } else {
+            Err(FormError::new(format!("there is no {what} {i}: {which}")))
+        }
+    }
+}

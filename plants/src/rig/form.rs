@@ -1,0 +1,255 @@
+//! The finger rig as a scenario file writes it: [`FingerRigForm`] (`FingerRig(...)`),
+//! its fingertip and drive choices and its fixture ([`FixtureForm`], in `form/fixtures.rs`),
+//! mapped onto a [`FingerRigConfig`].
+
+mod fixtures;
+
+pub use fixtures::{
+    BoxRollForm, FixtureForm, HeldBoxForm, PinForm, PinMotionForm, PlateForm, RollForm,
+    RollProfileChoice, RotateForm, SlideForm,
+};
+
+use serde::Deserialize;
+
+use deft_framework::Plant;
+use deft_framework::form::check::{at_most, non_negative, positive};
+use deft_framework::form::{Documented, FormError, ItemDoc, PlantForm, Seg};
+
+use super::config::{
+    FingerRigConfig, Fingertip, StageDrive, StressRateTipConfig, TactileTipConfig,
+};
+use super::plant::FingerRig;
+use super::validate::FingerRigConfigError;
+use crate::form_time::{period, physics_step};
+use crate::sensors::lumped_finger::GearedVibration;
+use crate::sensors::stress_rate::MAX_CORNER_HZ;
+
+deft_framework::form! {
+    /// One instrumented fingertip on a driven two-axis stage, the thesis's bench
+    /// apparatus (Fig 2.7, 2.9, 2.12, 3.8): x along the fingertip's outward normal
+    /// (towards the fixture), y tangential; commands vx vy; senses the stage position
+    /// and the fingertip's sensors. For the sensing experiments of chapters 2 and 3.
+    FingerRigForm as "FingerRig" {
+        /// `StressRateTip` (§2: force sensor, skin accelerometer, four stress-rate
+        /// strips, 12.5 mm radius) or `TactileTip` (§3: 8×8 tactile array and 3-axis
+        /// force/torque sensor, 15.7 mm radius, 35 g).
+        fingertip: FingertipChoice = FingertipChoice::StressRateTip,
+        /// `Smooth` (direct drive) or `Geared` (transmission vibration, Fig 2.9).
+        drive: DriveChoice = DriveChoice::Smooth,
+        /// What the fingertip meets: `Free`, `Plate(...)`, `Slide(...)`, `Pin(...)` or
+        /// `HeldBox(...)`.
+        fixture: FixtureForm = FixtureForm::Free,
+        /// Stage position at time 0, m.
+        start: (f64, f64) = (0.0, 0.0),
+        /// Stage speed limit, m/s.
+        #[check(positive)]
+        max_speed: f64 = 0.2,
+        /// Stage acceleration limit, m/s² (the corners of a fast path, the reversal).
+        #[check(positive)]
+        max_acceleration: f64 = 1.3,
+        /// Control rate: how often the task is ticked, Hz.
+        #[check(positive)]
+        control_rate_hz: f64 = 1000.0,
+        /// Physics step, s (at most 0.2 ms for the fingertip's 808 Hz mode).
+        #[check(positive)]
+        physics_step: f64 = 0.0001,
+        /// Corner of the stress-rate strips' 2-pole low pass, Hz (30: the thesis's
+        /// filter; a corner far above the band, e.g. 1000, is the "unfiltered" trace of
+        /// Fig 2.11).
+        #[check(corner)]
+        stress_rate_corner_hz: f64 = 30.0,
+        /// Calibration error of the tactile tip's force/torque sensor: relative standard
+        /// deviation of each entry of its decoding matrix (the "calibration
+        /// difficulties" of §3.3.2); fixed per sensor unit, not per run.
+        #[check(non_negative)]
+        calibration_error: f64 = 0.0,
+    }
+}
+
+/// The strips' corner is positive, and within what the stress-rate model supports.
+fn corner(name: &'static str, hz: &f64) -> Result<(), FormError> {
+    positive(name, hz)?;
+    at_most(MAX_CORNER_HZ)(name, hz)
+}
+
+/// Which instrumented fingertip the stage carries.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+pub enum FingertipChoice {
+    /// The §2 fingertip: force sensor, skin accelerometer, stress-rate strips.
+    StressRateTip,
+    /// The §3 fingertip: tactile array and fingertip force/torque sensor.
+    TactileTip,
+}
+
+/// How the stage is driven.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+pub enum DriveChoice {
+    /// Smooth direct drive (the planar hand).
+    Smooth,
+    /// A geared transmission with its vibration (the industrial arm of Fig 2.9).
+    Geared,
+}
+
+deft_framework::form_value!(FingertipChoice, DriveChoice);
+
+/// The sensor unit whose calibration error a rig's `calibration_error` draws: a fixed
+/// miscalibration of the sensor, the same in every run whatever the run's seed.
+const FORCE_TORQUE_UNIT_SEED: u64 = 1;
+
+impl FingerRigForm {
+    /// The rig's configuration. Every parameter the file does not set keeps
+    /// [`FingerRigConfig::default`].
+    pub fn config(&self) -> Result<FingerRigConfig, FormError> {
+        let mut config = FingerRigConfig {
+            physics_step_ns: physics_step(self.physics_step, "physics_step")?,
+            control_period_ns: period(self.control_rate_hz, "control_rate_hz")?,
+            ..FingerRigConfig::default()
+        };
+        config.stage.initial_position_m = [self.start.0, self.start.1];
+        config.stage.max_speed_m_s = self.max_speed;
+        config.stage.max_acceleration_m_s2 = self.max_acceleration;
+        config.stage.position_rate.period_ns = config.control_period_ns;
+        config.stage.drive = match self.drive {
+            DriveChoice::Smooth => StageDrive::Smooth,
+            DriveChoice::Geared => StageDrive::Geared(GearedVibration::default()),
+        };
+        config.fingertip = match self.fingertip {
+            FingertipChoice::StressRateTip => {
+                let mut tip = StressRateTipConfig::default();
+                tip.stress_rate.low_pass_corner_hz = self.stress_rate_corner_hz;
+                Fingertip::StressRateTip(tip)
+            }
+            FingertipChoice::TactileTip => {
+                let mut tip = TactileTipConfig::default();
+                if self.calibration_error > 0.0 {
+                    tip.force_torque = tip.force_torque.with_random_calibration_error(
+                        self.calibration_error,
+                        FORCE_TORQUE_UNIT_SEED,
+                        tip.unit_id,
+                    );
+                }
+                Fingertip::TactileTip(tip)
+            }
+        };
+        config.fixture = self
+            .fixture
+            .fixture()
+            .map_err(|e| e.under(Seg::Field("fixture")))?;
+        Ok(config)
+    }
+}
+
+impl PlantForm for FingerRigForm {
+    const PARTS: &'static [ItemDoc] = &[
+        ItemDoc::positional("Free", "Free", "Nothing to touch: free motion."),
+        PlateForm::DOC,
+        SlideForm::DOC,
+        PinForm::DOC,
+        HeldBoxForm::DOC,
+        RotateForm::DOC,
+        RollForm::DOC,
+    ];
+
+    fn build(&self) -> Result<Box<dyn Plant>, FormError> {
+        let rig = FingerRig::new(self.config()?).map_err(|e| {
+            FormError::new(format!("impossible FingerRig: {e}")).at(&self.file_place(&e))
+        })?;
+        Ok(Box::new(rig))
+    }
+
+    fn default_plant() -> Result<Box<dyn Plant>, FormError> {
+        let rig = FingerRig::new(FingerRigConfig::default())
+            .map_err(|e| FormError::new(format!("impossible FingerRig: {e}")))?;
+        Ok(Box::new(rig))
+    }
+}
+
+impl FingerRigForm {
+    /// Where the rig config's field that [`FingerRig::new`] rejected is written in the
+    /// file: the field that sets it, or the nearest value that contains it (the
+    /// fingertip's or the fixture's) when the file does not set it directly.
+    fn file_place(&self, error: &FingerRigConfigError) -> Vec<Seg> {
+        let field = error.field();
+        let top = |name| vec![Seg::Field(name)];
+        if let Some(inner) = field.strip_prefix("fixture.") {
+            let slide = matches!(self.fixture, FixtureForm::Slide(_));
+            return fixture_place(inner, slide);
+        }
+        match field {
+            "physics_step_ns" => top("physics_step"),
+            "control_period_ns" | "stage.position_rate" => top("control_rate_hz"),
+            "stage.initial_position_m[0]" => vec![Seg::Field("start"), Seg::Index(0)],
+            "stage.initial_position_m[1]" => vec![Seg::Field("start"), Seg::Index(1)],
+            "stage.max_speed_m_s" => top("max_speed"),
+            "stage.max_acceleration_m_s2" => top("max_acceleration"),
+            "stage.drive" => top("drive"),
+            "fingertip.stress_rate" => top("stress_rate_corner_hz"),
+            "fingertip.force_torque" if self.calibration_error > 0.0 => top("calibration_error"),
+            f if f.starts_with("fingertip") => top("fingertip"),
+            _ => Vec::new(),
+        }
+    }
+}
+
+/// Where the fixture's config field `inner` (`mass_kg`, `motion.period_s`) is written,
+/// from the rig's form; `slide` says whether the fixture is the slide, the only one whose
+/// friction the file sets.
+fn fixture_place(inner: &str, slide: bool) -> Vec<Seg> {
+    let mut path = vec![Seg::Field("fixture"), Seg::Index(0)];
+    let (program, field) = match inner.split_once('.') {
+        Some(("motion", f)) => (Some("motion"), f),
+        Some(("roll", f)) => (Some("roll"), f),
+        _ => (None, inner),
+    };
+    if let Some(program) = program {
+        path.extend([Seg::Field(program), Seg::Index(0)]);
+    }
+    let file_field = match field {
+        "surface_x_m" => Some("surface"),
+        "contact_angle_rad" => Some("contact_angle_deg"),
+        "shear_load_n" => Some("shear_load"),
+        "kinetic_ratio" => Some("kinetic_ratio"),
+        "mass_kg" => Some("mass"),
+        "release_s" => Some("release"),
+        "grasp_force_n" => Some("grasp_force"),
+        "force_ramp_s" => Some("force_ramp"),
+        "impact_overshoot_n" => Some("impact_overshoot"),
+        "tip_radius_m" => Some("tip_radius"),
+        "amplitude_rad" => Some("amplitude_deg"),
+        "period_s" => Some("period"),
+        "friction_coefficient" if slide => Some("friction"),
+        _ => None,
+    };
+    path.extend(file_field.map(Seg::Field));
+    path
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fixture_fields_are_placed_at_the_file_field() {
+        let fixture = [Seg::Field("fixture"), Seg::Index(0)];
+        let at = |path: &[Seg]| [&fixture[..], path].concat();
+        assert_eq!(fixture_place("mass_kg", false), at(&[Seg::Field("mass")]));
+        assert_eq!(
+            fixture_place("motion.period_s", false),
+            at(&[Seg::Field("motion"), Seg::Index(0), Seg::Field("period")])
+        );
+        assert_eq!(
+            fixture_place("roll.amplitude_rad", false),
+            at(&[
+                Seg::Field("roll"),
+                Seg::Index(0),
+                Seg::Field("amplitude_deg")
+            ])
+        );
+        assert_eq!(
+            fixture_place("friction_coefficient", true),
+            at(&[Seg::Field("friction")])
+        );
+        // The pin's friction is not written in the file: the fixture itself.
+        assert_eq!(fixture_place("friction_coefficient", false), fixture);
+    }
+}
