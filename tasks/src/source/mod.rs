@@ -34,6 +34,7 @@ pub mod diagnostic;
 pub mod file;
 mod lexer;
 pub mod location;
+mod read;
 pub mod ron_error;
 pub mod span_tree;
 pub mod suggest;
