@@ -70,9 +70,15 @@ impl<'a> Checker<'a> {
     /// Records a form's error at its place below the current value, with its other
     /// places as secondary labels.
     pub fn report(&mut self, e: FormError) {
-        let mut d = Diagnostic::at(self.file, self.location_of(&e.at), e.message);
+        let primary = self.location_of(&e.at);
+        let mut d = Diagnostic::at(self.file, primary, e.message);
         for (at, label) in &e.also {
-            d = d.with_label_at(self.file, self.location_of(at), label.clone());
+            let loc = self.location_of(at);
+            d = if loc == primary {
+                d.with_primary_label(label.clone())
+            } else {
+                d.with_label_at(self.file, loc, label.clone())
+            };
         }
         if let Some(help) = e.help {
             d = d.with_help(help);

@@ -17,7 +17,7 @@
 //!
 //! Maps `{k: v}` are not looked into: deft's file formats have none.
 //!
-//! Two "see-through" rules let paths skip single-item wrappers such as
+//! Three "see-through" rules let paths skip single-item wrappers such as
 //! `Some(...)` or newtype variants:
 //!
 //! * **Index through a wrapper around a list.** If `Index(i)` is applied to
@@ -29,6 +29,9 @@
 //!   then its element) and `[Index(1)]` select `B()`, but `[Index(0)]`
 //!   selects the list `[A(), B()]` itself, not `A()`: an index that exists
 //!   is always taken literally.
+//! * **Index 0 of unwrapped fields.** `Index(0)` on a parenthesised value
+//!   with named fields and no positional items selects that value itself:
+//!   the content of a newtype variant written `Pin(mass: 0.1)`.
 //! * **Field through a wrapper.** `Field(name)` on a parenthesised value with
 //!   exactly one positional item and no named fields applies to that item
 //!   (repeatedly), so `[Field("gain")]` works on `Some(Pid(gain: 1.0))` and on
@@ -197,6 +200,9 @@ impl SpanTree {
                 None if fields.is_empty() && items.len() == 1 => {
                     self.index_through_wrappers(items[0], i)
                 }
+                // The content of a newtype variant written with its fields
+                // unwrapped (`Pin(mass: 0.1)`) is the variant's own parentheses.
+                None if i == 0 && items.is_empty() && !fields.is_empty() => Some(node),
                 None => None,
             },
             Kind::List(items) => items.get(i).copied(),
@@ -449,8 +455,10 @@ mod tests {
         assert_eq!(tree.locate(&[Field("nope")]), None);
         assert_eq!(tree.locate(&phase0(&[Field("on"), Index(3)])), None);
         assert_eq!(tree.locate(&[Field("name"), Index(0)]), None);
-        // Index on a named struct is not a field index.
-        assert_eq!(tree.locate(&[Index(0)]), None);
+        // Index on a named struct is not a field index: only 0, the struct
+        // itself as a newtype variant's unwrapped content.
+        assert_eq!(tree.locate(&[Index(1)]), None);
+        assert_eq!(tree.locate(&[Index(0), Field("name")]), tree.locate(&[Field("name")]));
         // The list's only item exists, so `Index(0)` is literal there, but
         // `Index(5)` sees through to the list, which is too short.
         assert_eq!(tree.locate(&phase0(&[Field("run"), Index(5)])), None);
