@@ -48,6 +48,7 @@ event_vocabulary! {
             Contact(detect::ContactForm),
             BreakContact(detect::BreakContactForm),
             Slip(detect::SlipForm),
+            ForceSettled(detect::ForceSettledForm),
         }
     }
 }

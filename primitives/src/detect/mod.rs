@@ -37,6 +37,7 @@ mod break_contact;
 mod contact;
 mod debounce;
 mod fingers;
+mod force_settled;
 mod form;
 mod signal;
 mod slip;
@@ -47,6 +48,7 @@ pub use break_contact::{BREAK_CONTACT, BreakContact, BreakContactForm};
 pub use contact::{CONTACT, Contact, ContactForm};
 pub use debounce::{Debounce, DebounceCounter};
 pub use fingers::{FingerChoice, Fingers};
+pub use force_settled::{FORCE_SETTLED, ForceSettled, ForceSettledForm};
 pub use signal::{
     ContactSignal, Evidence, FingerForceForm, FingertipForceForm, SignalChoice, StressRateForm,
     TactileSumForm, WristForceForm,

@@ -458,7 +458,10 @@ mod tests {
         // Index on a named struct is not a field index: only 0, the struct
         // itself as a newtype variant's unwrapped content.
         assert_eq!(tree.locate(&[Index(1)]), None);
-        assert_eq!(tree.locate(&[Index(0), Field("name")]), tree.locate(&[Field("name")]));
+        assert_eq!(
+            tree.locate(&[Index(0), Field("name")]),
+            tree.locate(&[Field("name")])
+        );
         // The list's only item exists, so `Index(0)` is literal there, but
         // `Index(5)` sees through to the list, which is too short.
         assert_eq!(tree.locate(&phase0(&[Field("run"), Index(5)])), None);
