@@ -49,11 +49,11 @@ pub use events::{
 };
 pub use harness::{Harness, Step, run_detector};
 pub use metrics::{Metrics, PhaseEntry};
-pub use needs::{Needs, SensorKind, SensorSet};
+pub use needs::Needs;
 pub use node::{Node, Status, TickContext, TickLog};
 pub use percepts::{
-    FingerPercepts, N_FINGERS, N_STRESS_STRIPS, Percepts, PlanarWrench, TACTILE_COLS, TACTILE_ROWS,
-    TactileFrame, ToolState, Wrench,
+    Column, FingerPercepts, N_FINGERS, N_STRESS_STRIPS, Percepts, PlanarWrench, SensorKind,
+    SensorSet, TACTILE_COLS, TACTILE_ROWS, TactileFrame, ToolState, Wrench,
 };
 pub use phases::{
     Phase, PhaseForm, Phases, PhasesError, PhasesForm, Target, TargetForm, Transition,
@@ -62,4 +62,4 @@ pub use plant::{ContactPoint, GroundTruth, Plant, PlantSpec, SensorSpec};
 pub use runner::{FailReason, Outcome, RunConfig, Runner};
 pub use sample::{SampleRate, SampledChannel, Stamped};
 pub use time::{Nanos, hertz_to_period, nanos_to_seconds, seconds_to_nanos};
-pub use trace::{PerceptSummary, Trace, TraceRow};
+pub use trace::{Trace, TraceRow};

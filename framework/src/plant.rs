@@ -5,8 +5,9 @@ use nalgebra::{Isometry3, Vector3};
 
 use crate::axes::AxisSet;
 use crate::command::{Command, ModeSet};
-use crate::needs::{Needs, SensorKind, SensorSet};
-use crate::percepts::{N_FINGERS, Percepts};
+use crate::needs::Needs;
+use crate::percepts::{Column, N_FINGERS, Percepts};
+use crate::percepts::{SensorKind, SensorSet};
 use crate::sample::SampleRate;
 use crate::time::Nanos;
 
@@ -83,6 +84,47 @@ pub struct GroundTruth {
     /// Per finger, where the object touches it (`None` out of contact, or when the plant
     /// does not model contact location).
     pub contact_point: [Option<ContactPoint>; N_FINGERS],
+}
+
+impl GroundTruth {
+    /// Every trace column of the truth, in the trace's order: the object's pose (x, y, z
+    /// and yaw, base frame, m and rad), the net force and torque on it (N, N·m), and per
+    /// finger the true normal force, the contact centre's distance along the surface
+    /// from θ = 0 (m) and the shear force (N); NaN where there is nothing.
+    pub fn columns(&self, out: &mut dyn FnMut(Column, f64)) {
+        let (position, yaw) = self
+            .object_pose_in_base
+            .map_or((Vector3::repeat(f64::NAN), f64::NAN), |pose| {
+                (pose.translation.vector, pose.rotation.euler_angles().2)
+            });
+        for (name, x) in ["object_x", "object_y", "object_z"]
+            .into_iter()
+            .zip(position.iter())
+        {
+            out(Column::named(name), *x);
+        }
+        out(Column::named("object_yaw"), yaw);
+        for (name, x) in ["object_fx", "object_fy", "object_fz"]
+            .into_iter()
+            .zip(self.force_on_object_n.iter())
+        {
+            out(Column::named(name), *x);
+        }
+        for (name, x) in ["object_tx", "object_ty", "object_tz"]
+            .into_iter()
+            .zip(self.torque_on_object_nm.iter())
+        {
+            out(Column::named(name), *x);
+        }
+        for i in 0..N_FINGERS {
+            let contact = self.contact_point[i];
+            out(Column::finger("true_", i, "force"), self.contact_force_n[i]);
+            let arc = contact.map_or(f64::NAN, |c| c.angle_rad * c.surface_radius_m);
+            out(Column::finger("true_", i, "arc"), arc);
+            let shear = contact.map_or(f64::NAN, |c| c.tangential_force_n);
+            out(Column::finger("true_", i, "shear"), shear);
+        }
+    }
 }
 
 impl Default for GroundTruth {

@@ -4,10 +4,10 @@
 mod common;
 
 use common::{MS, MoveTo, NoisyIntegrator, Probe};
-use deft_framework::trace::CSV_HEADER;
+use deft_framework::trace::csv_header;
 use deft_framework::{
-    Axis, AxisSet, ControlMode, EventSet, FailReason, GroundTruth, ModeKind, Node, Outcome,
-    PerceptSummary, Plant, RunConfig, Runner, Status, Trace, TraceRow, nanos_to_seconds,
+    Axis, AxisSet, ControlMode, EventSet, FailReason, GroundTruth, ModeKind, Node, Outcome, Plant,
+    RunConfig, Runner, Status, Trace, TraceRow, nanos_to_seconds,
 };
 
 const NOISE_M: f64 = 1e-4;
@@ -76,7 +76,7 @@ fn a_task_runs_to_completion_on_the_noisy_plant() {
         assert_eq!(row.events, EventSet::EMPTY);
         assert_eq!(row.mode, ModeKind::Velocity);
         // The command is the node's P law on what it sensed, on vx only.
-        let sensed = PerceptSummary::of(&row.percepts).tool_position_m.x;
+        let sensed = row.percepts.tool.unwrap().value.position_m().x;
         approx::assert_abs_diff_eq!(
             row.command[Axis::Vx.index()],
             GAIN * (TARGET_M - sensed),
@@ -247,12 +247,12 @@ fn the_csv_has_the_header_and_one_line_per_tick() {
     let text = csv(&trace);
     assert!(text.ends_with('\n'));
     let lines: Vec<&str> = text.lines().collect();
-    assert_eq!(lines[0], CSV_HEADER.join(","));
+    assert_eq!(lines[0], csv_header().join(","));
     assert_eq!(lines.len(), trace.rows().len() + 1);
-    let col = |name: &str| CSV_HEADER.iter().position(|h| *h == name).unwrap();
+    let col = |name: &str| csv_header().iter().position(|h| h == name).unwrap();
     for (line, row) in lines[1..].iter().zip(trace.rows()) {
         let fields: Vec<&str> = line.split(',').collect();
-        assert_eq!(fields.len(), CSV_HEADER.len(), "{line}");
+        assert_eq!(fields.len(), csv_header().len(), "{line}");
         let num = |name: &str| fields[col(name)].parse::<f64>().unwrap();
         approx::assert_abs_diff_eq!(num("t_s"), nanos_to_seconds(row.time_ns), epsilon = 1e-15);
         assert_eq!(fields[col("phase")], "");
@@ -263,7 +263,7 @@ fn the_csv_has_the_header_and_one_line_per_tick() {
         assert_eq!(num("cmd_vx"), row.command[Axis::Vx.index()]);
         assert_eq!(
             num("tool_x"),
-            PerceptSummary::of(&row.percepts).tool_position_m.x
+            row.percepts.tool.unwrap().value.position_m().x
         );
         assert_eq!(num("object_x"), true_x(row));
         assert_eq!(num("finger1_force"), 0.0);
@@ -290,9 +290,9 @@ fn the_jsonl_has_one_object_per_tick_with_the_csv_keys() {
     for (line, row) in lines.iter().zip(trace.rows()) {
         let value: serde_json::Value = serde_json::from_str(line).unwrap();
         let obj = value.as_object().expect("an object per line");
-        assert_eq!(obj.len(), CSV_HEADER.len());
-        for key in CSV_HEADER {
-            assert!(obj.contains_key(key), "missing {key}");
+        assert_eq!(obj.len(), csv_header().len());
+        for key in csv_header() {
+            assert!(obj.contains_key(&key), "missing {key}");
         }
         assert_eq!(obj["events"], serde_json::json!([]));
         assert_eq!(obj["status"], row.status.name());
@@ -302,10 +302,7 @@ fn the_jsonl_has_one_object_per_tick_with_the_csv_keys() {
         // round-trip exactly, and through serde_json to a relative 1e-15.
         for (key, value) in [
             ("cmd_vx", row.command[Axis::Vx.index()]),
-            (
-                "tool_x",
-                PerceptSummary::of(&row.percepts).tool_position_m.x,
-            ),
+            ("tool_x", row.percepts.tool.unwrap().value.position_m().x),
             ("object_x", true_x(row)),
         ] {
             assert_eq!(
@@ -342,7 +339,7 @@ fn missing_channels_are_empty_in_csv_and_null_in_json_and_events_are_named() {
     let text = csv(&trace);
     let line = text.lines().nth(1).unwrap();
     let fields: Vec<&str> = line.split(',').collect();
-    let col = |name: &str| CSV_HEADER.iter().position(|h| *h == name).unwrap();
+    let col = |name: &str| csv_header().iter().position(|h| h == name).unwrap();
     assert_eq!(fields[col("phase")], "grasp");
     assert_eq!(fields[col("events")], "Contact Done");
     assert_eq!(fields[col("mode")], "ForceFloat");
@@ -383,4 +380,73 @@ fn trace_times_are_the_shortest_decimal_of_the_tick_time() {
     );
     assert_eq!(nanos_to_seconds(30 * MS), 0.03);
     assert_eq!(nanos_to_seconds(9 * MS), 0.009);
+}
+
+/// The trace keeps every column it had when each channel declared its own: the same
+/// names (their order now follows the types: command, percepts, then truth).
+#[test]
+fn the_trace_header_names_every_channel() {
+    let mut header = csv_header();
+    let mut expected: Vec<String> = [
+        "t_s",
+        "phase",
+        "events",
+        "status",
+        "cmd_vx",
+        "cmd_vy",
+        "cmd_vz",
+        "cmd_wx",
+        "cmd_wy",
+        "cmd_wz",
+        "cmd_grip",
+        "mode",
+        "tool_x",
+        "tool_y",
+        "tool_z",
+        "tool_yaw",
+        "opening",
+        "wrist_force",
+        "finger0_force",
+        "finger1_force",
+        "object_x",
+        "object_y",
+        "object_z",
+        "object_yaw",
+        "true_finger0_force",
+        "true_finger1_force",
+        "object_fx",
+        "object_fy",
+        "object_fz",
+        "object_tx",
+        "object_ty",
+        "object_tz",
+        "finger0_tactile_force",
+        "finger0_tip_fx",
+        "finger0_tip_fy",
+        "finger0_tip_m",
+        "finger0_sr1",
+        "finger0_sr2",
+        "finger0_sr3",
+        "finger0_sr4",
+        "finger0_accel",
+        "true_finger0_arc",
+        "true_finger0_shear",
+        "finger1_tactile_force",
+        "finger1_tip_fx",
+        "finger1_tip_fy",
+        "finger1_tip_m",
+        "finger1_sr1",
+        "finger1_sr2",
+        "finger1_sr3",
+        "finger1_sr4",
+        "finger1_accel",
+        "true_finger1_arc",
+        "true_finger1_shear",
+    ]
+    .map(String::from)
+    .to_vec();
+    assert_eq!(&header[..4], ["t_s", "phase", "events", "status"]);
+    header.sort();
+    expected.sort();
+    assert_eq!(header, expected);
 }

@@ -3,7 +3,7 @@
 //! on its target (the mechanism of Fig 4.7, on the integrator plant), and one seed gives
 //! one trace.
 
-use deft_framework::{Axis, Outcome, PerceptSummary};
+use deft_framework::{Axis, Outcome};
 use deft_tasks::evaluate::run;
 use nalgebra::{UnitQuaternion, Vector3};
 
@@ -50,13 +50,10 @@ fn prioritised_approach_comes_down_the_corridor_without_touching_the_box() {
     // combinator decides.
     for r in &approach {
         let t = r.time_ns as f64 * 1e-9;
-        let p = PerceptSummary::of(&r.percepts).tool_position_m;
+        let p = r.percepts.tool.unwrap().value.position_m();
         let tool_in_base =
-            UnitQuaternion::from_euler_angles(
-                0.0,
-                0.0,
-                PerceptSummary::of(&r.percepts).tool_yaw_rad,
-            ) * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
+            UnitQuaternion::from_euler_angles(0.0, 0.0, r.percepts.tool.unwrap().value.yaw_rad())
+                * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
         let v = tool_in_base * Vector3::new(r.command[0], r.command[1], r.command[2]);
         assert!(
             (v.xy() + 8.0 * p.xy()).norm() < 1e-9,
@@ -75,7 +72,14 @@ fn prioritised_approach_comes_down_the_corridor_without_touching_the_box() {
         assert_eq!(r.truth.contact_force_n, [0.0, 0.0], "t={t}");
     }
     // When the approach ends the tool is on the line and at the grasp height.
-    let last = PerceptSummary::of(&approach.last().unwrap().percepts).tool_position_m;
+    let last = approach
+        .last()
+        .unwrap()
+        .percepts
+        .tool
+        .unwrap()
+        .value
+        .position_m();
     assert!(
         last.xy().norm() < 5e-4 && (last.z - 0.025).abs() < 1e-3,
         "{last:?}"

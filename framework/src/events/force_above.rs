@@ -7,9 +7,10 @@ use crate::detector::Detector;
 use crate::event_kind::EventKind;
 use crate::form::check::positive;
 use crate::form::{Builder, EventForm, FormError, FormValue, Vocabulary};
-use crate::needs::{Needs, SensorKind};
+use crate::needs::Needs;
 use crate::node::{Status, TickContext};
 use crate::percepts::N_FINGERS;
+use crate::percepts::SensorKind;
 
 // The bare variant name, so that the default reads in `deft list` as files write it.
 use self::ForceSourceForm::Any;

@@ -8,6 +8,12 @@ use serde::Serialize;
 use crate::sample::Stamped;
 use crate::time::Nanos;
 
+mod column;
+mod sensor_kind;
+
+pub use column::Column;
+pub use sensor_kind::{SensorKind, SensorSet};
+
 /// Number of fingers a gripper in deft has (both plants are two-fingered).
 pub const N_FINGERS: usize = 2;
 
@@ -18,6 +24,18 @@ pub struct ToolState {
     pub pose_in_base: Isometry3<f64>,
     /// Distance between the fingertips' contact surfaces, m.
     pub opening_m: f64,
+}
+
+impl ToolState {
+    /// Position of the tool origin in the base frame, m.
+    pub fn position_m(&self) -> Vector3<f64> {
+        self.pose_in_base.translation.vector
+    }
+
+    /// Yaw of the tool frame about base z, rad.
+    pub fn yaw_rad(&self) -> f64 {
+        self.pose_in_base.rotation.euler_angles().2
+    }
 }
 
 impl Default for ToolState {
@@ -118,6 +136,33 @@ pub struct FingerPercepts {
     pub skin_acceleration_m_s2: Option<Stamped<f64>>,
 }
 
+impl FingerPercepts {
+    /// The finger's trace columns (a channel the finger lacks is NaN): what a trace
+    /// records of each channel, declared with the channel.
+    pub fn columns(&self, finger: usize, out: &mut dyn FnMut(Column, f64)) {
+        let mut col = |name, value| out(Column::finger("", finger, name), value);
+        col("force", self.contact_force_n.map_or(f64::NAN, |s| s.value));
+        let tactile = self.tactile.map_or(f64::NAN, |s| s.value.total_force_n());
+        col("tactile_force", tactile);
+        let tip = self.tip_wrench.map_or([f64::NAN; 3], |s| {
+            [s.value.fx_n, s.value.fy_n, s.value.m_nm]
+        });
+        col("tip_fx", tip[0]);
+        col("tip_fy", tip[1]);
+        col("tip_m", tip[2]);
+        let strips = self
+            .stress_rate_v
+            .map_or([f64::NAN; N_STRESS_STRIPS], |s| s.value);
+        for (name, v) in ["sr1", "sr2", "sr3", "sr4"].into_iter().zip(strips) {
+            col(name, v);
+        }
+        col(
+            "accel",
+            self.skin_acceleration_m_s2.map_or(f64::NAN, |s| s.value),
+        );
+    }
+}
+
 /// The typed snapshot of everything sensed at one control tick.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Percepts {
@@ -132,6 +177,32 @@ pub struct Percepts {
 }
 
 impl Percepts {
+    /// Every trace column of the snapshot, in the trace's order (a channel the plant
+    /// lacks is NaN). Units: m, rad, N, N·m, V, m/s²; `tip_*` in the fingertip frame.
+    pub fn columns(&self, out: &mut dyn FnMut(Column, f64)) {
+        let tool = self.tool.map(|t| t.value);
+        let position = tool.map_or(Vector3::repeat(f64::NAN), |t| t.position_m());
+        for (name, x) in ["tool_x", "tool_y", "tool_z"]
+            .into_iter()
+            .zip(position.iter())
+        {
+            out(Column::named(name), *x);
+        }
+        out(
+            Column::named("tool_yaw"),
+            tool.map_or(f64::NAN, |t| t.yaw_rad()),
+        );
+        out(
+            Column::named("opening"),
+            tool.map_or(f64::NAN, |t| t.opening_m),
+        );
+        let wrist = self.wrist.map_or(f64::NAN, |w| w.value.force_n.norm());
+        out(Column::named("wrist_force"), wrist);
+        for (i, finger) in self.fingers.iter().enumerate() {
+            finger.columns(i, out);
+        }
+    }
+
     /// Largest force magnitude any force-sensing channel reports now, N
     /// (`None` if the plant senses no force at all).
     pub fn largest_force_n(&self) -> Option<f64> {
