@@ -6,6 +6,8 @@ use crate::form::{Builder, Documented, FormValue, ItemDoc, NodeForm, Vocabulary}
 use crate::needs::Needs;
 use crate::node::{Node, Status, TickContext};
 
+use super::in_turn::InTurn;
+
 /// Tries its children in order until one is done. The active child is ticked; when it
 /// reports `Failed`, the rows and mode request it made this tick are taken back, it is
 /// halted, and the next child is started and ticked in the same tick (so a child that
@@ -15,24 +17,18 @@ use crate::node::{Node, Status, TickContext};
 /// does. When the last child fails the `Fallback` fails (that child's rows stay, as a
 /// failing child's do everywhere). Each child is halted before the next is started;
 /// a restarted `Fallback` begins again with its first child.
-pub struct Fallback {
-    children: Vec<Box<dyn Node>>,
-    active: usize,
-}
+pub struct Fallback(InTurn);
 
 impl Fallback {
     /// A fallback over `children`, first tried first (an empty one fails at once: no
     /// alternative can succeed).
     pub fn new(children: Vec<Box<dyn Node>>) -> Self {
-        Fallback {
-            children,
-            active: 0,
-        }
+        Fallback(InTurn::new(children, Status::Failed, Status::Failed))
     }
 
     /// Index of the active child.
     pub fn active(&self) -> usize {
-        self.active
+        self.0.active()
     }
 }
 
@@ -42,38 +38,19 @@ impl Node for Fallback {
     }
 
     fn needs(&self) -> Needs {
-        super::union_needs(&self.children)
+        self.0.needs()
     }
 
     fn start(&mut self, ctx: &TickContext) {
-        self.active = 0;
-        if let Some(first) = self.children.first_mut() {
-            first.start(ctx);
-        }
+        self.0.start(ctx);
     }
 
     fn tick(&mut self, ctx: &TickContext, effort: &mut Effort) -> Status {
-        let last = match self.children.len() {
-            0 => return Status::Failed,
-            n => n - 1,
-        };
-        let mark = effort.mark();
-        loop {
-            let status = self.children[self.active].tick(ctx, effort);
-            if status != Status::Failed || self.active == last {
-                return status;
-            }
-            effort.rewind(mark);
-            self.children[self.active].halt(ctx);
-            self.active += 1;
-            self.children[self.active].start(ctx);
-        }
+        self.0.tick(ctx, effort)
     }
 
     fn halt(&mut self, ctx: &TickContext) {
-        if let Some(active) = self.children.get_mut(self.active) {
-            active.halt(ctx);
-        }
+        self.0.halt(ctx);
     }
 }
 

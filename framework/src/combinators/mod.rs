@@ -3,6 +3,7 @@
 //! users expect (`Fallback`, `Retry`, `Timeout`).
 
 mod fallback;
+mod in_turn;
 mod orthogonal;
 mod prioritized;
 mod retry;

@@ -5,28 +5,24 @@ use crate::form::{Builder, Documented, FormValue, ItemDoc, NodeForm, Vocabulary}
 use crate::needs::Needs;
 use crate::node::{Node, Status, TickContext};
 
+use super::in_turn::InTurn;
+
 /// Runs its children one after another. When the active child reports `Done`, it is
 /// halted and the next child is started and ticked in the same tick (so a child that is
 /// done at once costs no idle tick). When the last child is done the `Serial` is done;
 /// the last child stays active and keeps holding its goal until the `Serial` is halted.
 /// A failed child fails the `Serial`.
-pub struct Serial {
-    children: Vec<Box<dyn Node>>,
-    active: usize,
-}
+pub struct Serial(InTurn);
 
 impl Serial {
     /// A serial combination of `children` (an empty one is done at once).
     pub fn new(children: Vec<Box<dyn Node>>) -> Self {
-        Serial {
-            children,
-            active: 0,
-        }
+        Serial(InTurn::new(children, Status::Done, Status::Done))
     }
 
     /// Index of the active child.
     pub fn active(&self) -> usize {
-        self.active
+        self.0.active()
     }
 }
 
@@ -36,38 +32,19 @@ impl Node for Serial {
     }
 
     fn needs(&self) -> Needs {
-        super::union_needs(&self.children)
+        self.0.needs()
     }
 
     fn start(&mut self, ctx: &TickContext) {
-        self.active = 0;
-        if let Some(first) = self.children.first_mut() {
-            first.start(ctx);
-        }
+        self.0.start(ctx);
     }
 
     fn tick(&mut self, ctx: &TickContext, effort: &mut Effort) -> Status {
-        let last = match self.children.len() {
-            0 => return Status::Done,
-            n => n - 1,
-        };
-        let mark = effort.mark();
-        loop {
-            let status = self.children[self.active].tick(ctx, effort);
-            if status != Status::Done || self.active == last {
-                return status;
-            }
-            effort.rewind(mark);
-            self.children[self.active].halt(ctx);
-            self.active += 1;
-            self.children[self.active].start(ctx);
-        }
+        self.0.tick(ctx, effort)
     }
 
     fn halt(&mut self, ctx: &TickContext) {
-        if let Some(active) = self.children.get_mut(self.active) {
-            active.halt(ctx);
-        }
+        self.0.halt(ctx);
     }
 }
 

@@ -35,17 +35,6 @@ impl IncreaseGraspForce {
     pub fn new(form: IncreaseGraspForceForm) -> Self {
         IncreaseGraspForce { form }
     }
-
-    /// What it runs.
-    pub fn form(&self) -> &IncreaseGraspForceForm {
-        &self.form
-    }
-}
-
-impl From<IncreaseGraspForceForm> for IncreaseGraspForce {
-    fn from(form: IncreaseGraspForceForm) -> Self {
-        IncreaseGraspForce::new(form)
-    }
 }
 
 impl<V: Vocabulary> NodeForm<V> for IncreaseGraspForceForm {

@@ -36,17 +36,6 @@ impl MakeContact {
             touched: false,
         }
     }
-
-    /// What it runs.
-    pub fn form(&self) -> &MakeContactForm {
-        &self.form
-    }
-}
-
-impl From<MakeContactForm> for MakeContact {
-    fn from(form: MakeContactForm) -> Self {
-        MakeContact::new(form)
-    }
 }
 
 impl<V: Vocabulary> NodeForm<V> for MakeContactForm {

@@ -37,17 +37,6 @@ impl MakeTwoFingerContact {
     pub fn new(form: MakeTwoFingerContactForm) -> Self {
         MakeTwoFingerContact { form }
     }
-
-    /// What it runs.
-    pub fn form(&self) -> &MakeTwoFingerContactForm {
-        &self.form
-    }
-}
-
-impl From<MakeTwoFingerContactForm> for MakeTwoFingerContact {
-    fn from(form: MakeTwoFingerContactForm) -> Self {
-        MakeTwoFingerContact::new(form)
-    }
 }
 
 impl<V: Vocabulary> NodeForm<V> for MakeTwoFingerContactForm {

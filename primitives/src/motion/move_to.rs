@@ -47,17 +47,6 @@ impl MoveTo {
     pub fn new(form: MoveToForm) -> Self {
         MoveTo { form }
     }
-
-    /// What it runs.
-    pub fn form(&self) -> &MoveToForm {
-        &self.form
-    }
-}
-
-impl From<MoveToForm> for MoveTo {
-    fn from(form: MoveToForm) -> Self {
-        MoveTo::new(form)
-    }
 }
 
 impl<V: Vocabulary> NodeForm<V> for MoveToForm {
@@ -208,7 +197,7 @@ mod tests {
             super::super::percepts_at(Vector3::new(0.1, 0.1995, 0.0), 0.0),
         ];
         assert_builds(&form, MoveTo::new(expected), &script);
-        assert_builds(&capped, MoveTo::from(capped.clone()), &script);
+        assert_builds(&capped, MoveTo::new(capped.clone()), &script);
     }
 
     #[test]

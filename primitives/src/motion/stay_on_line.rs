@@ -39,17 +39,6 @@ impl StayOnLine {
     pub fn new(form: StayOnLineForm) -> Self {
         StayOnLine { form }
     }
-
-    /// What it runs.
-    pub fn form(&self) -> &StayOnLineForm {
-        &self.form
-    }
-}
-
-impl From<StayOnLineForm> for StayOnLine {
-    fn from(form: StayOnLineForm) -> Self {
-        StayOnLine::new(form)
-    }
 }
 
 impl<V: Vocabulary> NodeForm<V> for StayOnLineForm {

@@ -35,17 +35,6 @@ impl TurnTo {
     pub fn new(form: TurnToForm) -> Self {
         TurnTo { form }
     }
-
-    /// What it runs.
-    pub fn form(&self) -> &TurnToForm {
-        &self.form
-    }
-}
-
-impl From<TurnToForm> for TurnTo {
-    fn from(form: TurnToForm) -> Self {
-        TurnTo::new(form)
-    }
 }
 
 impl<V: Vocabulary> NodeForm<V> for TurnToForm {
