@@ -30,7 +30,7 @@ enum TestNode {
     On(Vec<usize>),
     Bad,
 }
-deft_framework::form_value!(TestNode, TestEvent);
+deft_framework::form_value!(TestNode => "node", TestEvent => "event");
 
 /// The test vocabulary's events. `Done` and `Failed` are unit variants: ron reads a
 /// bare `Done` only as a unit variant, not as a newtype variant holding a unit struct.

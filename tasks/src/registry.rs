@@ -18,7 +18,7 @@ impl fw::form::Vocabulary for TaskVocabulary {
 
 node_vocabulary! {
     /// A node of a task tree, as written in a task file.
-    TaskVocabulary, NodeSpec {
+    TaskVocabulary, NodeSpec as "node" {
         Serial(fw::SerialForm<NodeSpec>),
         Prioritized(fw::PrioritizedForm<NodeSpec>),
         Orthogonal(fw::OrthogonalForm<NodeSpec>),
@@ -37,7 +37,7 @@ node_vocabulary! {
 
 event_vocabulary! {
     /// An event a phase transition or guard waits for.
-    TaskVocabulary, EventSpec, EventKindName {
+    TaskVocabulary, EventSpec as "event", EventKindName as "event kind" {
         units {
             Done = fw::DoneForm,
             Failed = fw::FailedForm,
@@ -55,7 +55,7 @@ event_vocabulary! {
 
 plant_vocabulary! {
     /// The plant of a scenario.
-    PlantChoice {
+    PlantChoice as "plant" {
         Integrator(integrator::IntegratorForm),
         FingerRig(rig::FingerRigForm),
     }

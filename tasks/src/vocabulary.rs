@@ -7,7 +7,7 @@
 macro_rules! node_vocabulary {
     (
         $(#[doc = $doc:literal])+
-        $vocab:ident, $name:ident { $( $variant:ident($form:ty) ),* $(,)? }
+        $vocab:ident, $name:ident as $word:literal { $( $variant:ident($form:ty) ),* $(,)? }
     ) => {
         $(#[doc = $doc])+
         #[derive(Clone, Debug, PartialEq, serde::Deserialize)]
@@ -15,7 +15,11 @@ macro_rules! node_vocabulary {
             $( #[doc = concat!("See [`", stringify!($form), "`].")] $variant($form), )*
         }
 
-        impl deft_framework::form::FormValue for $name {}
+        impl deft_framework::form::FormValue for $name {
+            fn syntax() -> String {
+                $word.into()
+            }
+        }
 
         impl $name {
             /// The node, built through its form.
@@ -49,7 +53,7 @@ macro_rules! node_vocabulary {
 macro_rules! event_vocabulary {
     (
         $(#[doc = $doc:literal])+
-        $vocab:ident, $name:ident, $kinds:ident {
+        $vocab:ident, $name:ident as $word:literal, $kinds:ident as $kinds_word:literal {
             units { $( $unit:ident = $unit_form:ty ),* $(,)? }
             forms { $( $variant:ident($form:ty) ),* $(,)? }
         }
@@ -61,7 +65,11 @@ macro_rules! event_vocabulary {
             $( #[doc = concat!("See [`", stringify!($form), "`].")] $variant($form), )*
         }
 
-        impl deft_framework::form::FormValue for $name {}
+        impl deft_framework::form::FormValue for $name {
+            fn syntax() -> String {
+                $word.into()
+            }
+        }
 
         impl $name {
             /// The detector, built through its form.
@@ -93,7 +101,11 @@ macro_rules! event_vocabulary {
             $( #[doc = concat!("The kind of [`", stringify!($form), "`].")] $variant, )*
         }
 
-        impl deft_framework::form::FormValue for $kinds {}
+        impl deft_framework::form::FormValue for $kinds {
+            fn syntax() -> String {
+                $kinds_word.into()
+            }
+        }
 
         impl $kinds {
             /// The kind its detector raises.
@@ -115,7 +127,7 @@ macro_rules! event_vocabulary {
 macro_rules! plant_vocabulary {
     (
         $(#[doc = $doc:literal])+
-        $name:ident { $( $variant:ident($form:ty) ),* $(,)? }
+        $name:ident as $word:literal { $( $variant:ident($form:ty) ),* $(,)? }
     ) => {
         $(#[doc = $doc])+
         #[derive(Clone, Debug, PartialEq, serde::Deserialize)]
@@ -123,7 +135,11 @@ macro_rules! plant_vocabulary {
             $( #[doc = concat!("See [`", stringify!($form), "`].")] $variant($form), )*
         }
 
-        impl deft_framework::form::FormValue for $name {}
+        impl deft_framework::form::FormValue for $name {
+            fn syntax() -> String {
+                $word.into()
+            }
+        }
 
         impl $name {
             /// Every plant's name, in the list's order.

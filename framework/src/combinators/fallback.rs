@@ -69,7 +69,11 @@ impl<N> Documented for FallbackForm<N> {
     );
 }
 
-impl<N> FormValue for FallbackForm<N> {}
+impl<N> FormValue for FallbackForm<N> {
+    fn syntax() -> String {
+        "Fallback([...])".into()
+    }
+}
 
 impl<V: Vocabulary> NodeForm<V> for FallbackForm<V::Node> {
     fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {

@@ -82,7 +82,11 @@ impl<N> Documented for OrthogonalForm<N> {
     );
 }
 
-impl<N> FormValue for OrthogonalForm<N> {}
+impl<N> FormValue for OrthogonalForm<N> {
+    fn syntax() -> String {
+        "Orthogonal([...])".into()
+    }
+}
 
 impl<V: Vocabulary> NodeForm<V> for OrthogonalForm<V::Node> {
     fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {

@@ -116,7 +116,11 @@ impl<N> Documented for PrioritizedForm<N> {
     );
 }
 
-impl<N> FormValue for PrioritizedForm<N> {}
+impl<N> FormValue for PrioritizedForm<N> {
+    fn syntax() -> String {
+        "Prioritized([...])".into()
+    }
+}
 
 impl<V: Vocabulary> NodeForm<V> for PrioritizedForm<V::Node> {
     fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {

@@ -62,7 +62,11 @@ impl<N> Documented for SerialForm<N> {
     );
 }
 
-impl<N> FormValue for SerialForm<N> {}
+impl<N> FormValue for SerialForm<N> {
+    fn syntax() -> String {
+        "Serial([...])".into()
+    }
+}
 
 impl<V: Vocabulary> NodeForm<V> for SerialForm<V::Node> {
     fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {

@@ -82,7 +82,11 @@ pub enum ForceSourceForm {
     Finger(#[serde(deserialize_with = "finger_index")] u8),
 }
 
-impl FormValue for ForceSourceForm {}
+impl FormValue for ForceSourceForm {
+    fn syntax() -> String {
+        "Any | Wrist | AnyFinger | Finger(i)".into()
+    }
+}
 
 /// A finger's index, checked as it is read so the error is at the number.
 fn finger_index<'de, D: serde::Deserializer<'de>>(d: D) -> Result<u8, D::Error> {

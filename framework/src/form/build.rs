@@ -10,16 +10,17 @@ use crate::plant::{Plant, PlantSpec};
 
 use super::doc::{Documented, ItemDoc};
 use super::error::{FormError, Seg};
+use super::value::FormValue;
 
 /// The vocabularies a task file is written in: the node forms and the event forms it
 /// may name. The one list of names lives in `tasks`, which makes an enum of each; a
 /// combinator's form is generic over them so that its children can be any node.
 pub trait Vocabulary: 'static {
     /// Any node a task may name.
-    type Node;
+    type Node: FormValue;
     /// Any event a transition or guard may wait for (equal events are the same event:
     /// a later transition on an equal event can never fire).
-    type Event: PartialEq;
+    type Event: PartialEq + FormValue;
 }
 
 /// What a form can ask while it is built: its children built, errors placed, the plant.

@@ -49,7 +49,10 @@ macro_rules! form {
             $( $(#[doc = $fdoc])+ pub $field: $ty, )*
         }
 
-        impl $(< $($g),+ >)? $crate::form::Documented for $name $(< $($g),+ >)? {
+        impl $(< $($g),+ >)? $crate::form::Documented for $name $(< $($g),+ >)?
+        where
+            $( $ty: $crate::form::FormValue, )*
+        {
             const DOC: $crate::form::ItemDoc = $crate::form::ItemDoc {
                 name: $ron_name,
                 doc: concat!($($doc, "\n"),+),
@@ -57,7 +60,7 @@ macro_rules! form {
                 fields: &[$(
                     $crate::form::FieldDoc {
                         name: stringify!($field),
-                        ty: stringify!($ty),
+                        syntax: <$ty as $crate::form::FormValue>::syntax,
                         default: $crate::form!(@default_text $($default)?),
                         doc: concat!($($fdoc),+),
                     },
@@ -65,7 +68,11 @@ macro_rules! form {
             };
         }
 
-        impl $(< $($g),+ >)? $crate::form::FormValue for $name $(< $($g),+ >)? {}
+        impl $(< $($g),+ >)? $crate::form::FormValue for $name $(< $($g),+ >)? {
+            fn syntax() -> String {
+                concat!($ron_name, "(...)").into()
+            }
+        }
 
         impl<'de $(, $($g),+)?> serde::Deserialize<'de> for $name $(< $($g),+ >)?
         where
@@ -149,6 +156,8 @@ impl<'de> serde::Deserialize<'de> for FieldKey {
 /// `Name;`) written as a bare word. Gives the enum, its strict deserialisation, its
 /// [`FormValue`](crate::form::FormValue) (each form checked itself as it was read) and
 /// `docs()`, every variant's [`ItemDoc`](crate::form::ItemDoc) in order, for `deft list`.
+/// How `deft list` says the field is written: `Name as "word" { ... }`, or by default the
+/// variants (`Free | Plate(...)`).
 ///
 /// ```
 /// deft_framework::form! {
@@ -176,7 +185,7 @@ impl<'de> serde::Deserialize<'de> for FieldKey {
 macro_rules! form_enum {
     (
         $(#[doc = $doc:literal])+
-        $name:ident {
+        $name:ident $(as $word:literal)? {
             $( $(#[doc = $udoc:literal])+ $unit:ident; )*
             $( $variant:ident($form:ty) ),* $(,)?
         }
@@ -188,7 +197,11 @@ macro_rules! form_enum {
             $( #[doc = concat!("See [`", stringify!($form), "`].")] $variant($form), )*
         }
 
-        impl $crate::form::FormValue for $name {}
+        impl $crate::form::FormValue for $name {
+            fn syntax() -> String {
+                $crate::form_enum!(@syntax $($word)? ; $($unit)* ; $($variant)*)
+            }
+        }
 
         impl $name {
             /// Every variant's documentation, in order.
@@ -201,5 +214,10 @@ macro_rules! form_enum {
                 ]
             }
         }
+    };
+    (@syntax $word:literal ; $($unit:ident)* ; $($variant:ident)*) => { $word.into() };
+    (@syntax ; $($unit:ident)* ; $($variant:ident)*) => {
+        [$(stringify!($unit).to_owned(),)* $(concat!(stringify!($variant), "(...)").to_owned(),)*]
+            .join(" | ")
     };
 }

@@ -2,12 +2,13 @@
 //! expectation with its fields, and the text cannot drift from the code.
 
 /// One field of a file form.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug)]
 pub struct FieldDoc {
     /// Field name as written in files.
     pub name: &'static str,
-    /// Its Rust type, as a hint of the RON syntax (`f64`, `(f64, f64, f64)`, `String`).
-    pub ty: &'static str,
+    /// How a file writes its value (`number`, `(x, y, z)`, `[node, ...]`), from the
+    /// field type's [`FormValue::syntax`](super::FormValue::syntax).
+    pub syntax: fn() -> String,
     /// Default value as written in the source, or `None` if the field is required.
     pub default: Option<&'static str>,
     /// What it is, with its unit.
@@ -15,7 +16,7 @@ pub struct FieldDoc {
 }
 
 /// One item of a file: a node, event, plant, expectation, …
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug)]
 pub struct ItemDoc {
     /// Name as written in files (`MoveTo`, `ForceAbove`).
     pub name: &'static str,

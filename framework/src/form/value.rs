@@ -10,6 +10,7 @@ use super::error::FormError;
 /// A value that can appear in a file form. `check_value` runs right after the value is
 /// read, so its error is reported at the value's line and column; the default accepts
 /// everything (forms check their own fields as they are read, enums their contents).
+/// `syntax` is how `deft list` says the value is written, declared with the type.
 pub trait FormValue {
     /// Whether the value is acceptable wherever it appears; `name` is the field it was
     /// read for, for messages.
@@ -17,11 +18,25 @@ pub trait FormValue {
         let _ = name;
         Ok(())
     }
+
+    /// How a file writes a value of this type (`number`, `[node, ...]`, `Any | Both |
+    /// Finger(i)`); the default is the type's own name, which says little: declare it.
+    fn syntax() -> String
+    where
+        Self: Sized,
+    {
+        let name = std::any::type_name::<Self>();
+        name.rsplit("::").next().unwrap_or(name).to_owned()
+    }
 }
 
 impl FormValue for f64 {
     fn check_value(&self, name: &'static str) -> Result<(), FormError> {
         check::finite(name, self)
+    }
+
+    fn syntax() -> String {
+        "number".into()
     }
 }
 
@@ -29,11 +44,19 @@ impl<T: FormValue> FormValue for Option<T> {
     fn check_value(&self, name: &'static str) -> Result<(), FormError> {
         self.as_ref().map_or(Ok(()), |v| v.check_value(name))
     }
+
+    fn syntax() -> String {
+        format!("{} or None", T::syntax())
+    }
 }
 
-impl<T: FormValue + ?Sized> FormValue for Box<T> {
+impl<T: FormValue> FormValue for Box<T> {
     fn check_value(&self, name: &'static str) -> Result<(), FormError> {
         (**self).check_value(name)
+    }
+
+    fn syntax() -> String {
+        T::syntax()
     }
 }
 
@@ -41,12 +64,30 @@ impl<T: FormValue> FormValue for Vec<T> {
     fn check_value(&self, name: &'static str) -> Result<(), FormError> {
         self.iter().try_for_each(|v| v.check_value(name))
     }
+
+    fn syntax() -> String {
+        format!("[{}, ...]", T::syntax())
+    }
+}
+
+/// A tuple's syntax: coordinates (`(x, y, z)`) when every item is a number.
+fn tuple_syntax(items: &[String]) -> String {
+    const COORDINATES: [&str; 3] = ["x", "y", "z"];
+    if items.iter().all(|i| i == "number") && items.len() <= COORDINATES.len() {
+        format!("({})", COORDINATES[..items.len()].join(", "))
+    } else {
+        format!("({})", items.join(", "))
+    }
 }
 
 impl<A: FormValue, B: FormValue> FormValue for (A, B) {
     fn check_value(&self, name: &'static str) -> Result<(), FormError> {
         self.0.check_value(name)?;
         self.1.check_value(name)
+    }
+
+    fn syntax() -> String {
+        tuple_syntax(&[A::syntax(), B::syntax()])
     }
 }
 
@@ -56,16 +97,37 @@ impl<A: FormValue, B: FormValue, C: FormValue> FormValue for (A, B, C) {
         self.1.check_value(name)?;
         self.2.check_value(name)
     }
+
+    fn syntax() -> String {
+        tuple_syntax(&[A::syntax(), B::syntax(), C::syntax()])
+    }
 }
 
 /// Implements [`FormValue`] with no check of its own, for values that need none (whole
-/// numbers, text, flags) and for enums whose variants check their own contents.
+/// numbers, text, flags) and for enums whose variants check their own contents:
+/// `form_value!(Type => "how a file writes it", ...)`.
 #[macro_export]
 macro_rules! form_value {
-    ($($t:ty),* $(,)?) => { $( impl $crate::form::FormValue for $t {} )* };
+    ($($t:ty => $syntax:expr),* $(,)?) => {
+        $( impl $crate::form::FormValue for $t {
+            fn syntax() -> String {
+                ($syntax).into()
+            }
+        } )*
+    };
 }
 
-form_value!(bool, u8, u16, u32, u64, usize, i64, String);
+form_value!(
+    bool => "true | false",
+    u8 => "whole number",
+    u16 => "whole number",
+    u32 => "whole number",
+    u64 => "whole number",
+    usize => "whole number",
+    i64 => "whole number",
+    String => "\"text\"",
+    () => "()",
+);
 
 macro_rules! checked_number {
     ($(#[doc = $doc:literal])+ $name:ident, $check:path) => {
@@ -91,7 +153,11 @@ macro_rules! checked_number {
             }
         }
 
-        impl FormValue for $name {}
+        impl FormValue for $name {
+            fn syntax() -> String {
+                "number".into()
+            }
+        }
     };
 }
 

@@ -53,7 +53,11 @@ pub enum TargetForm {
     Identifier,
 }
 
-impl FormValue for TargetForm {}
+impl FormValue for TargetForm {
+    fn syntax() -> String {
+        "target".into()
+    }
+}
 
 impl<'de> Deserialize<'de> for TargetForm {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {

@@ -77,7 +77,7 @@ pub enum ObjectForm {
 }
 
 // The box checks its own fields as it is read.
-deft_framework::form_value!(ObjectForm);
+deft_framework::form_value!(ObjectForm => "object");
 
 deft_framework::form! {
     /// A rigid box resting on the table (z = 0).

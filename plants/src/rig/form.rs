@@ -90,7 +90,10 @@ pub enum DriveChoice {
     Geared,
 }
 
-deft_framework::form_value!(FingertipChoice, DriveChoice);
+deft_framework::form_value!(
+    FingertipChoice => "StressRateTip | TactileTip",
+    DriveChoice => "Smooth | Geared",
+);
 
 /// The sensor unit whose calibration error a rig's `calibration_error` draws: a fixed
 /// miscalibration of the sensor, the same in every run whatever the run's seed.

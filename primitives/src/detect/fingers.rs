@@ -44,7 +44,7 @@ pub enum FingerChoice {
     Finger(u8),
 }
 
-deft_framework::form_value!(FingerChoice);
+deft_framework::form_value!(FingerChoice => "Any | Both | Finger(i)");
 
 impl From<FingerChoice> for Fingers {
     fn from(choice: FingerChoice) -> Fingers {

@@ -122,7 +122,7 @@ impl ContactSignal {
 
 deft_framework::form_enum! {
     /// A signal contact is sensed by, with its threshold, as a file writes it.
-    SignalChoice {
+    SignalChoice as "contact signal" {
         TactileSum(TactileSumForm),
         StressRate(StressRateForm),
         FingerForce(FingerForceForm),

@@ -24,7 +24,7 @@ pub enum StripChoice {
     Only(Vec<u8>),
 }
 
-deft_framework::form_value!(StripChoice);
+deft_framework::form_value!(StripChoice => "All | Edges | Only([i, ...])");
 
 impl StripChoice {
     /// The strips chosen, as a mask over the strips.

@@ -4,54 +4,6 @@ use super::Exit;
 use crate::docs::sections;
 use deft_framework::form::ItemDoc;
 
-/// How a field's Rust type is written in a file.
-fn ron_type(ty: &str) -> String {
-    let ty: String = ty.split_whitespace().collect::<Vec<_>>().join(" ");
-    if let Some(inner) = ty.strip_prefix("Vec<").and_then(|t| t.strip_suffix('>')) {
-        return format!("[{}, ...]", ron_type(inner));
-    }
-    if let Some(inner) = ty.strip_prefix("Option<").and_then(|t| t.strip_suffix('>')) {
-        return format!("{} or None", ron_type(inner));
-    }
-    if let Some(inner) = ty.strip_prefix("Box<").and_then(|t| t.strip_suffix('>')) {
-        return ron_type(inner);
-    }
-    match ty.as_str() {
-        "f64" => "number".into(),
-        "u64" | "u32" | "u16" | "u8" | "usize" => "whole number".into(),
-        "String" => "\"text\"".into(),
-        "bool" => "true | false".into(),
-        "(f64, f64, f64)" => "(x, y, z)".into(),
-        "(f64, f64)" => "(x, y)".into(),
-        // A combinator's children and a phase's transitions, in any vocabulary.
-        "N" | "NodeSpec" => "node".into(),
-        "PhaseForm<N, E>" => "Phase(...)".into(),
-        "(E, TargetForm)" => "(event, target)".into(),
-        "PlantChoice" => "plant".into(),
-        "ObjectForm" => "object".into(),
-        "TaskSource" => "\"task file\" or Task(...)".into(),
-        "Expectation" => "expectation".into(),
-        "ThesisRowSpec" => "Thesis(...)".into(),
-        "MetricSpec" => "metric".into(),
-        "BandSpec" => "band".into(),
-        "ForceSourceForm" => "Any | Wrist | AnyFinger | Finger(i)".into(),
-        "FingerChoice" => "Any | Both | Finger(i)".into(),
-        "SignalChoice" => "contact signal".into(),
-        "StripChoice" => "All | Edges | Only([i, ...])".into(),
-        "Channel" => "signal".into(),
-        "EventKindName" => "event kind".into(),
-        "Method" => "Centroid | Thresholded | Peak | Ics".into(),
-        "Statistic" => "Rms | Peak".into(),
-        "FingertipChoice" => "StressRateTip | TactileTip".into(),
-        "DriveChoice" => "Smooth | Geared".into(),
-        "FixtureForm" => "fixture".into(),
-        "PinMotionForm" => "Hold | Rotate(...)".into(),
-        "BoxRollForm" => "Hold | Roll(...)".into(),
-        "RollProfileChoice" => "Triangle | Trapezoid".into(),
-        other => other.into(),
-    }
-}
-
 /// How a default value (Rust source text) is written in a file: `Vec::new()` as `[]`,
 /// an enum value without its type (`Statistic::Rms` as `Rms`).
 fn ron_default(default: &str) -> String {
@@ -99,7 +51,7 @@ fn item_text(item: &ItemDoc) -> String {
         s.push_str(&format!(
             "      {}: {}  [{default}]\n",
             f.name,
-            ron_type(f.ty)
+            (f.syntax)()
         ));
         s.push_str(&wrap(f.doc, "          ", 92));
     }
@@ -129,11 +81,13 @@ mod tests {
     use super::*;
 
     #[test]
+    /// Every field's type says how a file writes it (declared with the type), rather
+    /// than its Rust name.
     fn every_field_type_has_a_file_syntax() {
         for section in sections() {
             for item in section.items {
                 for f in item.fields {
-                    let shown = ron_type(f.ty);
+                    let shown = (f.syntax)();
                     assert!(
                         !["Spec", "Form", "Choice", "::", "<"]
                             .iter()

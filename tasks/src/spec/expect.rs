@@ -277,10 +277,10 @@ impl<'de> Deserialize<'de> for BandSpec {
 }
 
 deft_framework::form_value!(
-    Expectation,
-    MetricSpec,
-    BandSpec,
-    Channel,
-    Method,
-    Statistic
+    Expectation => "expectation",
+    MetricSpec => "metric",
+    BandSpec => "band",
+    Channel => "signal",
+    Method => "Centroid | Thresholded | Peak | Ics",
+    Statistic => "Rms | Peak",
 );

@@ -66,6 +66,10 @@ impl<'de> Deserialize<'de> for TaskSource {
 }
 
 impl FormValue for TaskSource {
+    fn syntax() -> String {
+        "\"task file\" or Task(...)".into()
+    }
+
     fn check_value(&self, name: &'static str) -> Result<(), FormError> {
         match self {
             TaskSource::File(path) => non_empty(name, path),

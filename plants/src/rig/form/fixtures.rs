@@ -183,7 +183,12 @@ pub enum RollProfileChoice {
 }
 
 // The variants' forms check their own fields as they are read.
-deft_framework::form_value!(FixtureForm, PinMotionForm, BoxRollForm, RollProfileChoice);
+deft_framework::form_value!(
+    FixtureForm => "fixture",
+    PinMotionForm => "Hold | Rotate(...)",
+    BoxRollForm => "Hold | Roll(...)",
+    RollProfileChoice => "Triangle | Trapezoid",
+);
 
 impl FixtureForm {
     /// The fixture, or what is wrong with it (placed relative to the fixture's value:
