@@ -370,6 +370,49 @@ mod tests {
         assert_eq!(variants::<ObjectForm>(), names(IntegratorForm::PARTS));
     }
 
+    /// The name an enum gives ron is the word a message uses for it.
+    fn word<T: DeserializeOwned + std::fmt::Debug>() -> String {
+        let err = crate::load::ron_options().from_str::<T>("Zzz").unwrap_err();
+        match err.code {
+            ron::Error::NoSuchEnumVariant { outer, .. } => outer.unwrap_or_default().to_string(),
+            other => panic!("expected an unknown-variant error, got {other:?}"),
+        }
+    }
+
+    /// Every enum a file writes is named by the word a message uses ("unknown contact
+    /// signal `X`"), declared with the enum.
+    #[test]
+    fn every_format_enum_has_a_user_word() {
+        use deft_plants::rig::{BoxRollForm, DriveChoice, FingertipChoice, FixtureForm};
+        use deft_plants::rig::{PinMotionForm, RollProfileChoice};
+        let words = [
+            word::<NodeSpec>(),
+            word::<EventSpec>(),
+            word::<EventKindName>(),
+            word::<PlantChoice>(),
+            word::<detect::SignalChoice>(),
+            word::<detect::FingerChoice>(),
+            word::<detect::StripChoice>(),
+            word::<deft_framework::ForceSourceForm>(),
+            word::<deft_plants::integrator::ObjectForm>(),
+            word::<FixtureForm>(),
+            word::<FingertipChoice>(),
+            word::<DriveChoice>(),
+            word::<PinMotionForm>(),
+            word::<BoxRollForm>(),
+            word::<RollProfileChoice>(),
+            word::<Expectation>(),
+            word::<MetricSpec>(),
+            word::<BandSpec>(),
+            word::<crate::measure::signals::Channel>(),
+            word::<crate::measure::localization::Method>(),
+            word::<crate::measure::localization::Statistic>(),
+        ];
+        for w in words {
+            assert!(w.starts_with(char::is_lowercase), "{w}");
+        }
+    }
+
     /// Every event kind a metric names is the kind its detector raises.
     #[test]
     fn event_kinds_are_named_as_their_events() {

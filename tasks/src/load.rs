@@ -7,37 +7,11 @@ use std::path::Path;
 use serde::de::DeserializeOwned;
 
 use crate::check::Checker;
-use crate::source::{Diagnostic, KindNames, MAX_SOURCE_BYTES, SourceFile, SpanTree, from_source};
+use crate::source::{Diagnostic, MAX_SOURCE_BYTES, SourceFile, SpanTree, from_source};
 
 /// How deep ron may nest values before it refuses (nodes, phases, tuples and lists all
 /// count); keeps a hostile file from exhausting the stack.
 pub const MAX_RON_DEPTH: usize = 128;
-
-/// The user words for the enums of the formats, for "unknown node `X`" messages (an
-/// enum missing here reads "unknown variant `X` of `Enum`").
-pub const KINDS: KindNames<'static> = KindNames::new(&[
-    ("NodeSpec", "node"),
-    ("EventSpec", "event"),
-    ("ForceSourceForm", "force source"),
-    ("FingerChoice", "finger"),
-    ("SignalChoice", "contact signal"),
-    ("StripChoice", "strip set"),
-    ("PlantChoice", "plant"),
-    ("ObjectForm", "object"),
-    ("Expectation", "expectation"),
-    ("MetricSpec", "metric"),
-    ("BandSpec", "band"),
-    ("Channel", "signal"),
-    ("EventKindName", "event kind"),
-    ("Method", "localisation method"),
-    ("Statistic", "statistic"),
-    ("FingertipChoice", "fingertip"),
-    ("DriveChoice", "drive"),
-    ("FixtureForm", "fixture"),
-    ("PinMotionForm", "pin motion"),
-    ("BoxRollForm", "roll program"),
-    ("RollProfileChoice", "roll profile"),
-]);
 
 /// One or more diagnostics: what bad input gets, instead of a panic.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -101,7 +75,7 @@ pub fn load<T: DeserializeOwned>(path: &Path) -> Result<Parsed<T>, Diagnostics> 
 
 /// Parses text already read; every value is checked as it is read.
 pub fn parse<T: DeserializeOwned>(file: SourceFile) -> Result<Parsed<T>, Diagnostics> {
-    let spec: T = from_source(&file, &ron_options(), &KINDS)?;
+    let spec: T = from_source(&file, &ron_options())?;
     let spans = SpanTree::parse(&file.text);
     Ok(Parsed { spec, file, spans })
 }

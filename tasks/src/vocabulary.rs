@@ -11,6 +11,7 @@ macro_rules! node_vocabulary {
     ) => {
         $(#[doc = $doc])+
         #[derive(Clone, Debug, PartialEq, serde::Deserialize)]
+        #[serde(rename = $word)]
         pub enum $name {
             $( #[doc = concat!("See [`", stringify!($form), "`].")] $variant($form), )*
         }
@@ -60,6 +61,7 @@ macro_rules! event_vocabulary {
     ) => {
         $(#[doc = $doc])+
         #[derive(Clone, Debug, PartialEq, serde::Deserialize)]
+        #[serde(rename = $word)]
         pub enum $name {
             $( #[doc = concat!("See [`", stringify!($unit_form), "`].")] $unit, )*
             $( #[doc = concat!("See [`", stringify!($form), "`].")] $variant($form), )*
@@ -96,6 +98,7 @@ macro_rules! event_vocabulary {
         /// An event kind, as metrics name it (`TrueForceAtEvent(Contact)`): every event
         /// of the vocabulary.
         #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Deserialize)]
+        #[serde(rename = $kinds_word)]
         pub enum $kinds {
             $( #[doc = concat!("The kind of [`", stringify!($unit_form), "`].")] $unit, )*
             $( #[doc = concat!("The kind of [`", stringify!($form), "`].")] $variant, )*
@@ -131,6 +134,7 @@ macro_rules! plant_vocabulary {
     ) => {
         $(#[doc = $doc])+
         #[derive(Clone, Debug, PartialEq, serde::Deserialize)]
+        #[serde(rename = $word)]
         pub enum $name {
             $( #[doc = concat!("See [`", stringify!($form), "`].")] $variant($form), )*
         }

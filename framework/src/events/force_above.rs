@@ -70,7 +70,7 @@ impl Detector for ForceAbove {
 
 /// Which force channel `ForceAbove` watches, as files write it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
-#[serde(rename = "ForceSource")]
+#[serde(rename = "force source")]
 pub enum ForceSourceForm {
     /// The largest of every force channel the plant has.
     Any,

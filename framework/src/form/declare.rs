@@ -192,6 +192,7 @@ macro_rules! form_enum {
     ) => {
         $(#[doc = $doc])+
         #[derive(Clone, Debug, PartialEq, serde::Deserialize)]
+        $( #[serde(rename = $word)] )?
         pub enum $name {
             $( $(#[doc = $udoc])+ $unit, )*
             $( #[doc = concat!("See [`", stringify!($form), "`].")] $variant($form), )*

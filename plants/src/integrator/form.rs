@@ -71,6 +71,7 @@ deft_framework::form! {
 
 /// An object in the world.
 #[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(rename = "object")]
 pub enum ObjectForm {
     /// See [`BoxForm`].
     Box(BoxForm),

@@ -74,6 +74,7 @@ fn corner(name: &'static str, hz: &f64) -> Result<(), FormError> {
 
 /// Which instrumented fingertip the stage carries.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename = "fingertip")]
 pub enum FingertipChoice {
     /// The §2 fingertip: force sensor, skin accelerometer, stress-rate strips.
     StressRateTip,
@@ -83,6 +84,7 @@ pub enum FingertipChoice {
 
 /// How the stage is driven.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename = "drive")]
 pub enum DriveChoice {
     /// Smooth direct drive (the planar hand).
     Smooth,

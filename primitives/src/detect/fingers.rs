@@ -58,10 +58,10 @@ impl From<FingerChoice> for Fingers {
 
 impl<'de> Deserialize<'de> for FingerChoice {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        /// The choice as written, under the same name (ron's messages name the enum),
+        /// The choice as written, named by its user word (ron's messages name the enum),
         /// with the finger index checked as it is read, so that an error points at it.
         #[derive(Deserialize)]
-        #[serde(rename = "FingerChoice")]
+        #[serde(rename = "finger")]
         enum Written {
             Any,
             Both,
@@ -118,6 +118,9 @@ mod tests {
         assert_eq!(message, "there is no finger 2: fingers are 0 and 1");
         assert_eq!(at, 8, "at the index");
         let (message, _) = read_error::<FingerChoice>("Either");
-        assert!(message.contains("`FingerChoice`"), "{message}");
+        assert!(
+            message.contains("enum `finger`"),
+            "named by its user word: {message}"
+        );
     }
 }

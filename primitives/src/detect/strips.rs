@@ -47,10 +47,10 @@ impl StripChoice {
 
 impl<'de> Deserialize<'de> for StripChoice {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        /// The choice as written, under the same name (ron's messages name the enum),
+        /// The choice as written, named by its user word (ron's messages name the enum),
         /// with the list checked as it is read, so that an error points into it.
         #[derive(Deserialize)]
-        #[serde(rename = "StripChoice")]
+        #[serde(rename = "strip set")]
         enum Written {
             All,
             Edges,

@@ -9,6 +9,7 @@ use super::time_s;
 
 /// A contact localisation method.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Deserialize)]
+#[serde(rename = "localisation method")]
 pub enum Method {
     /// Pressure centroid of the whole array (eq 3.2).
     Centroid,
@@ -22,6 +23,7 @@ pub enum Method {
 
 /// Root-mean-square or largest error.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Deserialize)]
+#[serde(rename = "statistic")]
 pub enum Statistic {
     /// Root mean square.
     Rms,

@@ -7,6 +7,7 @@ use super::in_contact;
 
 /// A signal recorded in the trace, finger 0 unless it says otherwise.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Deserialize)]
+#[serde(rename = "signal")]
 pub enum Channel {
     /// The finger force sensor (`contact_force_n`), N.
     ForceSensor,

@@ -5,7 +5,7 @@
 //! * [`Diagnostic`] is an error naming `file:line:column`, showing the
 //!   offending line with a caret, other places with their labels and an
 //!   optional help line, rendered by `annotate-snippets` as rustc does;
-//! * [`from_ron_error_with`] turns ron's parse errors into diagnostics,
+//! * [`from_ron_error`] turns ron's parse errors into diagnostics,
 //!   with "did you mean" suggestions from [`did_you_mean`];
 //! * [`SpanTree`] finds where a value starts from its path, for errors found
 //!   after deserialisation.
@@ -42,6 +42,6 @@ pub mod suggest;
 pub use diagnostic::Diagnostic;
 pub use file::{MAX_SOURCE_BYTES, SourceFile};
 pub use location::Location;
-pub use ron_error::{KindNames, from_ron_error, from_ron_error_with, from_source};
+pub use ron_error::{from_ron_error, from_source};
 pub use span_tree::{PathSeg, SpanTree, path_to_string};
 pub use suggest::{did_you_mean, nearest};

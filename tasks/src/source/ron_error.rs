@@ -45,74 +45,30 @@ use super::lexer::{start_of_closed_value, tokenize};
 use super::location::Location;
 use super::suggest::{did_you_mean, nearest};
 
-/// User words for the enums whose variants appear in a file, so that an
-/// unknown variant of `NodeSpec` is reported as "unknown node `X`" rather
-/// than "unknown variant `X` of `NodeSpec`".
-///
-/// The keys are the Rust type names ron reports (the `name` serde gives the
-/// enum: its identifier, or its `#[serde(rename)]`).
-///
-/// ```
-/// # use deft_tasks::source::KindNames;
-/// const KINDS: KindNames = KindNames::new(&[("NodeSpec", "node"), ("EventSpec", "event")]);
-/// assert_eq!(KINDS.word_for(Some("NodeSpec")), Some("node"));
-/// assert_eq!(KINDS.word_for(Some("Other")), None);
-/// ```
-#[derive(Clone, Copy, Debug, Default)]
-pub struct KindNames<'a> {
-    pairs: &'a [(&'a str, &'a str)],
-}
-
-impl<'a> KindNames<'a> {
-    /// The word used for a variant of an enum that has no entry.
-    pub const DEFAULT_WORD: &'static str = "variant";
-
-    /// Pairs of (Rust enum type name, user word).
-    pub const fn new(pairs: &'a [(&'a str, &'a str)]) -> KindNames<'a> {
-        KindNames { pairs }
-    }
-
-    /// The user word for the enum named `outer`, if there is one.
-    pub fn word_for(&self, outer: Option<&str>) -> Option<&'a str> {
-        let outer = outer?;
-        self.pairs
-            .iter()
-            .find(|(name, _)| *name == outer)
-            .map(|&(_, word)| word)
-    }
-}
-
 /// Deserialises `file` with `options` (`ron::Options::default()` unless
 /// the files need extensions such as `implicit_some`).
 ///
 /// # Errors
 ///
 /// ron's parse or deserialisation error, turned into a [`Diagnostic`] by
-/// [`from_ron_error_with`] with the words in `kinds`.
+/// [`from_ron_error`].
 pub fn from_source<T: DeserializeOwned>(
     file: &SourceFile,
     options: &ron::Options,
-    kinds: &KindNames,
 ) -> Result<T, Diagnostic> {
     options
         .from_str(&file.text)
-        .map_err(|err| from_ron_error_with(file, &err, kinds))
+        .map_err(|err| from_ron_error(file, &err))
 }
 
-/// A diagnostic for a ron parse error in `file`, with the default wording
-/// for enum variants ("unknown variant \`X\` of \`NodeSpec\`"): see
-/// [`from_ron_error_with`].
-pub fn from_ron_error(file: &SourceFile, err: &SpannedError) -> Diagnostic {
-    from_ron_error_with(file, err, &KindNames::default())
-}
-
-/// A diagnostic for a ron parse error in `file`, naming enum variants with
-/// the words in `kinds`.
+/// A diagnostic for a ron parse error in `file`.
 ///
 /// Messages:
 ///
-/// * unknown enum variant: "unknown node `X`" (word from `kinds`), else
-///   "unknown variant `X` of `Enum`", else "unknown variant `X`"; help:
+/// * unknown enum variant: "unknown node `X`" when the enum's serde name is
+///   a user word (deft's enums are renamed to what a file calls them:
+///   `#[serde(rename = "contact signal")]`), else "unknown variant `X` of
+///   `Enum`", else "unknown variant `X`"; help:
 ///   the nearest variants or the list of variants (see
 ///   [`did_you_mean`]).
 /// * unknown field: "unknown field `x` in `Struct`", help likewise.
@@ -126,7 +82,7 @@ pub fn from_ron_error(file: &SourceFile, err: &SpannedError) -> Diagnostic {
 ///   name, a number where a name belongs, text after the end).
 ///
 /// See the [module docs](self) for where each points.
-pub fn from_ron_error_with(file: &SourceFile, err: &SpannedError, kinds: &KindNames) -> Diagnostic {
+pub fn from_ron_error(file: &SourceFile, err: &SpannedError) -> Diagnostic {
     let text = &file.text;
     let span_start = location(err.span.start);
     let end = location(err.span.end);
@@ -138,12 +94,12 @@ pub fn from_ron_error_with(file: &SourceFile, err: &SpannedError, kinds: &KindNa
             found,
             outer,
         } => {
-            let message = match (kinds.word_for(outer.as_deref()), outer) {
-                (Some(word), _) => format!("unknown {word} `{found}`"),
-                (None, Some(outer)) => {
-                    format!("unknown {} `{found}` of `{outer}`", KindNames::DEFAULT_WORD)
+            let message = match outer.as_deref() {
+                Some(word) if word.starts_with(char::is_lowercase) => {
+                    format!("unknown {word} `{found}`")
                 }
-                (None, None) => format!("unknown {} `{found}`", KindNames::DEFAULT_WORD),
+                Some(name) => format!("unknown variant `{found}` of `{name}`"),
+                None => format!("unknown variant `{found}`"),
             };
             let mut d = at(identifier_location(text, span_start, end, found), message);
             d.help = did_you_mean(found, expected);
@@ -341,7 +297,7 @@ mod tests {
 
     #[allow(dead_code)]
     #[derive(Debug, Deserialize)]
-    #[serde(deny_unknown_fields)]
+    #[serde(deny_unknown_fields, rename = "node")]
     enum NodeSpec {
         MakeContact { speed: f64 },
         MoveTo { target: (f64, f64, f64) },
@@ -391,15 +347,9 @@ mod tests {
         list: Vec<u8>,
     }
 
-    const KINDS: KindNames = KindNames::new(&[("NodeSpec", "node")]);
-
     fn diagnose(text: &str) -> Diagnostic {
-        diagnose_with(text, &KINDS)
-    }
-
-    fn diagnose_with(text: &str, kinds: &KindNames) -> Diagnostic {
         let file = SourceFile::from_text("tasks/library/x.task.ron", text);
-        from_source::<Task>(&file, &ron::Options::default(), kinds).unwrap_err()
+        from_source::<Task>(&file, &ron::Options::default()).unwrap_err()
     }
 
     /// The location of the first `needle` in `text`.
@@ -425,14 +375,19 @@ error: unknown node `MakeContcat`
     }
 
     #[test]
-    fn unknown_variant_wording_without_kind_names() {
-        let text = "Task(name: \"x\", root:   MakContact(speed: 1.0))";
-        let d = diagnose_with(text, &KindNames::default());
-        assert_eq!(d.message, "unknown variant `MakContact` of `NodeSpec`");
-        assert_eq!(d.location, Some(find(text, "MakContact")));
-        assert_eq!(d.help.as_deref(), Some("did you mean `MakeContact`?"));
-        let other = KindNames::new(&[("EventSpec", "event")]);
-        assert_eq!(diagnose_with(text, &other).message, d.message);
+    fn unknown_variant_of_an_enum_without_a_user_word() {
+        #[allow(dead_code)]
+        #[derive(Debug, Deserialize)]
+        enum Shape {
+            Round,
+            Square,
+        }
+        let text = "  Sqare";
+        let file = SourceFile::from_text("x.ron", text);
+        let d = from_source::<Shape>(&file, &ron::Options::default()).unwrap_err();
+        assert_eq!(d.message, "unknown variant `Sqare` of `Shape`");
+        assert_eq!(d.location, Some(find(text, "Sqare")));
+        assert_eq!(d.help.as_deref(), Some("did you mean `Square`?"));
     }
 
     #[test]
@@ -483,7 +438,7 @@ error: unknown node `MakeContcat`
 
         // Span start == end == the `)` here.
         let text = "Task(name: \"x\", root: Serial([CloseGrip(spee: 1.0)]))";
-        let d = diagnose_with(text, &KINDS);
+        let d = diagnose(text);
         assert_eq!(d.message, "unknown field `spee` in `CloseGrip`");
         let text = "Task(name: \"x\", root: Serial([Done, CloseGrip()]))";
         let d = diagnose(text);
@@ -561,7 +516,7 @@ error: unknown node `MakeContcat`
         struct Holder {
             gain: Checked,
         }
-        let d = from_source::<Holder>(&file, &ron::Options::default(), &KINDS).unwrap_err();
+        let d = from_source::<Holder>(&file, &ron::Options::default()).unwrap_err();
         assert_eq!(d.message, "`gain` must not be negative, got -2");
         assert_eq!(d.help.as_deref(), Some("use a gain of 0 or more"));
         assert_eq!(d.location, Some(Location::new(1, 9)));
@@ -689,7 +644,7 @@ error: unknown node `MakeContcat`
             }
             let text: String = text.into_iter().collect();
             let file = SourceFile::from_text("m.ron", text.as_str());
-            if let Err(d) = from_source::<Task>(&file, &ron::Options::default(), &KINDS) {
+            if let Err(d) = from_source::<Task>(&file, &ron::Options::default()) {
                 let rendered = d.to_string();
                 assert!(rendered.starts_with("error: "), "{rendered}");
                 let loc = d.location.expect("parse errors have a location");

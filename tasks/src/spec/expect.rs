@@ -10,6 +10,7 @@ use crate::measure::signals::Channel;
 
 /// One expectation about a run's outcome or metrics.
 #[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(rename = "expectation")]
 pub enum Expectation {
     /// The task succeeded.
     Succeeded,
@@ -60,6 +61,7 @@ deft_framework::form! {
 
 /// A quantity measured from a run (from the simulation's ground truth).
 #[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(rename = "metric")]
 pub enum MetricSpec {
     /// Simulated time of the last tick, s.
     EndTime,
@@ -246,7 +248,7 @@ fn strips_exist(_: &'static str, strips: &[u8]) -> Result<(), FormError> {
 
 /// How a band is written; [`BandSpec`] checks it is not empty as it is read.
 #[derive(Deserialize)]
-#[serde(rename = "BandSpec")]
+#[serde(rename = "band")]
 enum BandForm {
     Between(f64, f64),
     AtMost(f64),

@@ -15,6 +15,7 @@ use crate::rig::config::{
 
 /// What the fingertip meets.
 #[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(rename = "fixture")]
 pub enum FixtureForm {
     /// Nothing: free motion.
     Free,
@@ -109,6 +110,7 @@ deft_framework::form! {
 
 /// What the hand does with the pin.
 #[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(rename = "pin motion")]
 pub enum PinMotionForm {
     /// Keeps it still.
     Hold,
@@ -151,6 +153,7 @@ deft_framework::form! {
 
 /// The box's roll program.
 #[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(rename = "roll program")]
 pub enum BoxRollForm {
     /// The face stays square to the fingertip.
     Hold,
@@ -175,6 +178,7 @@ deft_framework::form! {
 
 /// Shape of a roll program.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename = "roll profile")]
 pub enum RollProfileChoice {
     /// Constant-rate back and forth.
     Triangle,
