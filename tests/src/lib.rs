@@ -1,6 +1,8 @@
 //! deft-tests: end-to-end tests that run shipped scenarios and check their outcomes.
 //! This library only holds what the tests share.
 
+#![warn(missing_docs)]
+
 use std::path::PathBuf;
 
 use deft_tasks::scenario::{LoadedScenario, load_scenario};
