@@ -1,7 +1,7 @@
 //! [`Checker`]: places errors found after a file was read (checks across values, and
 //! what building finds) at the line and column of the value they are about, through the
 //! file's [`SpanTree`]. Checks of single values run while the file is read (see
-//! [`deft_framework::form`]).
+//! [`deft_framework::form`](mod@deft_framework::form)).
 
 use deft_framework::form::{FormError, Seg};
 

@@ -10,7 +10,7 @@ use super::location::Location;
 
 impl SourceFile {
     /// Reads the file at `path`, refusing files larger than `max_bytes`
-    /// (usually [`MAX_SOURCE_BYTES`]).
+    /// (usually [`MAX_SOURCE_BYTES`](super::MAX_SOURCE_BYTES)).
     ///
     /// # Errors
     ///
