@@ -11,7 +11,6 @@ use deft_framework::{N_AXES, Plant, SampleRate};
 use super::config::{BoxConfig, IntegratorConfig};
 use super::plant::IntegratorPlant;
 use super::start::start_overlap;
-use super::validate::IntegratorConfigError;
 use crate::form_time::{period, physics_step, span};
 
 deft_framework::form! {
@@ -124,8 +123,6 @@ fn positive_edges(name: &'static str, size: &(f64, f64, f64)) -> Result<(), Form
     }
 }
 
-const OBJECT_BOX: [Seg; 2] = [Seg::Field("object"), Seg::Index(0)];
-
 impl IntegratorForm {
     /// The plant's configuration: the tool always points down, its z axis along
     /// −base z, its jaw axis (y) along −base y when the yaw is 0. Every other parameter
@@ -214,44 +211,14 @@ fn round_to_micrometres(x_m: f64) -> f64 {
     (x_m * 1e6).round() / 1e6
 }
 
-/// Where a config field the plant rejected is written in the file (a fallback: the
-/// form's own checks reject every value of a file that the config would).
-fn file_place(error: &IntegratorConfigError) -> Vec<Seg> {
-    let top = |name| vec![Seg::Field(name)];
-    let in_box = |name| {
-        let mut path = OBJECT_BOX.to_vec();
-        path.push(Seg::Field(name));
-        path
-    };
-    match error.field {
-        "physics_step_ns" => top("physics_step"),
-        "control_period_ns" | "tool_pose_sensor.rate" => top("control_rate_hz"),
-        "initial_tool_pose_in_base" => top("tool_position"),
-        "initial_opening_m" => top("opening"),
-        "max_opening_m" => top("max_opening"),
-        "lag_time_constant_s" => top("lag"),
-        "max_linear_speed_m_s" => top("max_speed"),
-        "max_angular_speed_rad_s" => top("max_angular_speed"),
-        "max_grip_speed_m_s" => top("max_grip_speed"),
-        "contact_stiffness_n_per_m" => top("contact_stiffness"),
-        "finger_force_sensor.rate" => top("finger_force_rate_hz"),
-        "finger_force_sensor.noise_sigma_n" => top("finger_force_noise"),
-        "finger_force_sensor.resolution_n" => top("finger_force_resolution"),
-        "object.size_m" => in_box("size"),
-        "object.mass_kg" => in_box("mass"),
-        "object.friction_coefficient" => in_box("friction"),
-        "object.position_xy_m" => in_box("position"),
-        "object.yaw_rad" => in_box("yaw_deg"),
-        _ => Vec::new(),
-    }
-}
-
 impl PlantForm for IntegratorForm {
     const PARTS: &'static [ItemDoc] = &[BoxForm::DOC];
 
     fn build(&self) -> Result<Box<dyn Plant>, FormError> {
         let plant = IntegratorPlant::new(self.config()?).map_err(|e| {
-            FormError::new(format!("impossible Integrator plant: {e}")).at(&file_place(&e))
+            // The form's own checks reject every value of a file that the config
+            // would; what the config still finds is reported at the plant.
+            FormError::new(format!("impossible Integrator plant: {e}"))
         })?;
         Ok(Box::new(plant))
     }

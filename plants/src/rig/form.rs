@@ -19,7 +19,6 @@ use super::config::{
     FingerRigConfig, Fingertip, StageDrive, StressRateTipConfig, TactileTipConfig,
 };
 use super::plant::FingerRig;
-use super::validate::FingerRigConfigError;
 use crate::form_time::{period, physics_step};
 use crate::sensors::lumped_finger::GearedVibration;
 use crate::sensors::stress_rate::MAX_CORNER_HZ;
@@ -157,7 +156,9 @@ impl PlantForm for FingerRigForm {
 
     fn build(&self) -> Result<Box<dyn Plant>, FormError> {
         let rig = FingerRig::new(self.config()?).map_err(|e| {
-            FormError::new(format!("impossible FingerRig: {e}")).at(&self.file_place(&e))
+            // The form's own checks reject every value of a file that the config
+            // would; what the config still finds is reported at the plant.
+            FormError::new(format!("impossible FingerRig: {e}"))
         })?;
         Ok(Box::new(rig))
     }
@@ -166,95 +167,5 @@ impl PlantForm for FingerRigForm {
         let rig = FingerRig::new(FingerRigConfig::default())
             .map_err(|e| FormError::new(format!("impossible FingerRig: {e}")))?;
         Ok(Box::new(rig))
-    }
-}
-
-impl FingerRigForm {
-    /// Where the rig config's field that [`FingerRig::new`] rejected is written in the
-    /// file: the field that sets it, or the nearest value that contains it (the
-    /// fingertip's or the fixture's) when the file does not set it directly.
-    fn file_place(&self, error: &FingerRigConfigError) -> Vec<Seg> {
-        let field = error.field();
-        let top = |name| vec![Seg::Field(name)];
-        if let Some(inner) = field.strip_prefix("fixture.") {
-            let slide = matches!(self.fixture, FixtureForm::Slide(_));
-            return fixture_place(inner, slide);
-        }
-        match field {
-            "physics_step_ns" => top("physics_step"),
-            "control_period_ns" | "stage.position_rate" => top("control_rate_hz"),
-            "stage.initial_position_m[0]" => vec![Seg::Field("start"), Seg::Index(0)],
-            "stage.initial_position_m[1]" => vec![Seg::Field("start"), Seg::Index(1)],
-            "stage.max_speed_m_s" => top("max_speed"),
-            "stage.max_acceleration_m_s2" => top("max_acceleration"),
-            "stage.drive" => top("drive"),
-            "fingertip.stress_rate" => top("stress_rate_corner_hz"),
-            "fingertip.force_torque" if self.calibration_error > 0.0 => top("calibration_error"),
-            f if f.starts_with("fingertip") => top("fingertip"),
-            _ => Vec::new(),
-        }
-    }
-}
-
-/// Where the fixture's config field `inner` (`mass_kg`, `motion.period_s`) is written,
-/// from the rig's form; `slide` says whether the fixture is the slide, the only one whose
-/// friction the file sets.
-fn fixture_place(inner: &str, slide: bool) -> Vec<Seg> {
-    let mut path = vec![Seg::Field("fixture"), Seg::Index(0)];
-    let (program, field) = match inner.split_once('.') {
-        Some(("motion", f)) => (Some("motion"), f),
-        Some(("roll", f)) => (Some("roll"), f),
-        _ => (None, inner),
-    };
-    if let Some(program) = program {
-        path.extend([Seg::Field(program), Seg::Index(0)]);
-    }
-    let file_field = match field {
-        "surface_x_m" => Some("surface"),
-        "contact_angle_rad" => Some("contact_angle_deg"),
-        "shear_load_n" => Some("shear_load"),
-        "kinetic_ratio" => Some("kinetic_ratio"),
-        "mass_kg" => Some("mass"),
-        "release_s" => Some("release"),
-        "grasp_force_n" => Some("grasp_force"),
-        "force_ramp_s" => Some("force_ramp"),
-        "impact_overshoot_n" => Some("impact_overshoot"),
-        "tip_radius_m" => Some("tip_radius"),
-        "amplitude_rad" => Some("amplitude_deg"),
-        "period_s" => Some("period"),
-        "friction_coefficient" if slide => Some("friction"),
-        _ => None,
-    };
-    path.extend(file_field.map(Seg::Field));
-    path
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn fixture_fields_are_placed_at_the_file_field() {
-        let fixture = [Seg::Field("fixture"), Seg::Index(0)];
-        let at = |path: &[Seg]| [&fixture[..], path].concat();
-        assert_eq!(fixture_place("mass_kg", false), at(&[Seg::Field("mass")]));
-        assert_eq!(
-            fixture_place("motion.period_s", false),
-            at(&[Seg::Field("motion"), Seg::Index(0), Seg::Field("period")])
-        );
-        assert_eq!(
-            fixture_place("roll.amplitude_rad", false),
-            at(&[
-                Seg::Field("roll"),
-                Seg::Index(0),
-                Seg::Field("amplitude_deg")
-            ])
-        );
-        assert_eq!(
-            fixture_place("friction_coefficient", true),
-            at(&[Seg::Field("friction")])
-        );
-        // The pin's friction is not written in the file: the fixture itself.
-        assert_eq!(fixture_place("friction_coefficient", false), fixture);
     }
 }
