@@ -48,22 +48,6 @@ const EVENTS_TASK: &str = r#"Task(
 )
 "#;
 
-/// Exit 2 with `message` at `location`, and no panic.
-fn assert_error_at(out: &Output, message: &str, location: &str) {
-    assert_eq!(out.code, 2, "exit 2 for bad input; stderr:\n{}", out.stderr);
-    assert!(
-        out.stderr.contains(message),
-        "{message:?} in:\n{}",
-        out.stderr
-    );
-    assert!(
-        out.stderr.contains(&format!("--> {location}\n")),
-        "location {location} in:\n{}",
-        out.stderr
-    );
-    assert!(!out.stderr.contains("panicked"), "{}", out.stderr);
-}
-
 fn check_task(path: &Path, plant: Option<&str>) -> Output {
     let mut args = vec!["check", path.to_str().unwrap()];
     if let Some(p) = plant {

@@ -7,22 +7,6 @@ mod common;
 
 use common::*;
 
-/// Exit 2 with `message` at `location`, no panic.
-fn assert_bad_input_at(out: &Output, message: &str, location: &str) {
-    assert_eq!(out.code, 2, "exit 2 for bad input; stderr:\n{}", out.stderr);
-    assert!(
-        out.stderr.contains(message),
-        "{message:?} in:\n{}",
-        out.stderr
-    );
-    assert!(
-        out.stderr.contains(&format!("--> {location}\n")),
-        "location {location} in:\n{}",
-        out.stderr
-    );
-    assert!(!out.stderr.contains("panicked"), "{}", out.stderr);
-}
-
 #[test]
 fn a_combinator_with_no_children_is_an_error_at_the_combinator() {
     let dir = scratch("empty");
@@ -36,7 +20,7 @@ fn a_combinator_with_no_children_is_an_error_at_the_combinator() {
             &format!("run: Orthogonal([{written}, "),
         );
         let out = deft(&["check", path.to_str().unwrap()]);
-        assert_bad_input_at(
+        assert_error_at(
             &out,
             &format!("`{name}` needs at least one child"),
             &location_of(&path, &text, written),
@@ -56,7 +40,7 @@ fn a_transition_shadowed_by_an_earlier_one_on_the_same_event_is_an_error() {
     );
     let out = deft(&["check", path.to_str().unwrap()]);
     let second = text.find("(Done, Fail)").unwrap() + 1;
-    assert_bad_input_at(&out, "can never fire", &location_at(&path, &text, second));
+    assert_error_at(&out, "can never fire", &location_at(&path, &text, second));
     // The earlier transition is shown too.
     assert!(
         out.stderr.contains("the same event, taken first"),
@@ -95,7 +79,7 @@ fn jaws_that_would_start_inside_the_box_are_bad_input_at_the_opening() {
     );
     let out = deft(&["check", path.to_str().unwrap()]);
     let at = text.find("opening: 0.03").unwrap() + "opening: ".len();
-    assert_bad_input_at(
+    assert_error_at(
         &out,
         "the jaws would start inside the box",
         &location_at(&path, &text, at),
@@ -117,7 +101,7 @@ fn an_orthogonal_overlap_shows_both_children() {
     );
     let out = deft(&["check", path.to_str().unwrap()]);
     let second = text.find("MoveTo(target: (0.0, 0.0, 0.1))").unwrap();
-    assert_bad_input_at(
+    assert_error_at(
         &out,
         "orthogonal overlap",
         &location_at(&path, &text, second),
@@ -148,7 +132,7 @@ fn a_50_kb_line_is_shown_cut_around_the_column() {
     );
     let out = deft(&["check", path.to_str().unwrap()]);
     let at = text.find("-0.01").unwrap();
-    assert_bad_input_at(
+    assert_error_at(
         &out,
         "`speed` must be greater than 0",
         &location_at(&path, &text, at),

@@ -41,6 +41,22 @@ pub fn deft(args: &[&str]) -> Output {
     }
 }
 
+/// Exit 2 with `message` at `location`, and no panic.
+pub fn assert_error_at(out: &Output, message: &str, location: &str) {
+    assert_eq!(out.code, 2, "exit 2 for bad input; stderr:\n{}", out.stderr);
+    assert!(
+        out.stderr.contains(message),
+        "{message:?} in:\n{}",
+        out.stderr
+    );
+    assert!(
+        out.stderr.contains(&format!("--> {location}\n")),
+        "location {location} in:\n{}",
+        out.stderr
+    );
+    assert!(!out.stderr.contains("panicked"), "{}", out.stderr);
+}
+
 /// A fresh folder for one test's files.
 pub fn scratch(test: &str) -> PathBuf {
     let binary = std::env::current_exe()
