@@ -98,8 +98,8 @@ pub fn duration(name: &'static str, x: &f64) -> Result<(), FormError> {
     at_most(3600.0)(name, x)
 }
 
-/// `#[check(index_below(n, "finger", "fingers are 0 and 1"))]`-style checks are
-/// written with this: the index must be below `n`.
+/// `#[check(index_below(2, "finger", "fingers are 0 and 1"))]`: the index must be below
+/// `n`; the message names `what` is indexed and `which` indices there are.
 pub fn index_below(
     n: usize,
     what: &'static str,

@@ -28,4 +28,4 @@ pub use build::{Builder, EventForm, NodeForm, PlantForm, Vocabulary};
 pub use declare::FieldKey;
 pub use doc::{Documented, FieldDoc, ItemDoc};
 pub use error::{FormError, Seg};
-pub use value::{Checked, Finite, FormValue, NonNegative, Positive};
+pub use value::{Checked, FormValue, NonNegative, Positive};

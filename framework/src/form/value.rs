@@ -171,11 +171,6 @@ checked_number!(
     NonNegative,
     check::non_negative
 );
-checked_number!(
-    /// Any finite number, checked as it is read.
-    Finite,
-    check::finite
-);
 
 /// Reads a field's value and checks it before the reader moves past it, so that ron's
 /// error span starts at the value (checked after `next_value` returns, the span would
