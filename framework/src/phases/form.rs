@@ -97,21 +97,26 @@ fn below(path: &[Seg], seg: Seg) -> Vec<Seg> {
     p
 }
 
-impl<V: Vocabulary> NodeForm<V> for PhasesForm<V::Node, V::Event> {
-    fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {
-        // Problems of the machine itself, reported before its nodes are built.
-        let mut problems: Vec<FormError> = Vec::new();
-        let names: Vec<&str> = self.phases.iter().map(|p| p.name.as_str()).collect();
+/// The path of phase `i`'s name.
+fn name_path(i: usize) -> [Seg; 3] {
+    [Seg::Field("phases"), Seg::Index(i), Seg::Field("name")]
+}
+
+/// Transitions as written: `(event, target)` pairs.
+type Written<E> = [(E, TargetForm)];
+
+impl<N, E: PartialEq> PhasesForm<N, E> {
+    /// Each phase's index by name, the start phase, and what is wrong with the names.
+    fn names(&self) -> (HashMap<&str, usize>, Option<usize>, Vec<FormError>) {
+        let mut problems = Vec::new();
         let mut index: HashMap<&str, usize> = HashMap::new();
-        for (i, name) in names.iter().enumerate() {
-            if let Some(first) = index.insert(name, i) {
-                index.insert(name, first);
-                let at = [Seg::Field("phases"), Seg::Index(i), Seg::Field("name")];
-                let first_at = [Seg::Field("phases"), Seg::Index(first), Seg::Field("name")];
+        for (i, p) in self.phases.iter().enumerate() {
+            if let Some(first) = index.insert(&p.name, i) {
+                index.insert(&p.name, first);
                 problems.push(
-                    FormError::new(format!("two phases are named `{name}`"))
-                        .at(&at)
-                        .also_at(&first_at, "first used here"),
+                    FormError::new(format!("two phases are named `{}`", p.name))
+                        .at(&name_path(i))
+                        .also_at(&name_path(first), "first used here"),
                 );
             }
         }
@@ -122,74 +127,47 @@ impl<V: Vocabulary> NodeForm<V> for PhasesForm<V::Node, V::Event> {
             );
         }
         let start = index.get(self.start.as_str()).copied();
-        if start.is_none() && !self.phases.is_empty() {
-            let mut e = FormError::new(format!("there is no phase `{}`", self.start))
-                .at(&[Seg::Field("start")]);
-            e.help = b.did_you_mean(&self.start, &names);
-            problems.push(e);
-        }
+        (index, start, problems)
+    }
 
-        // Targets first: the graph checks need every target resolved.
-        let targets =
-            |b: &mut dyn Builder<V>, phase: Option<usize>, on: &[(V::Event, TargetForm)]| {
-                on.iter()
-                    .enumerate()
-                    .map(|(j, (_, target))| {
-                        resolve_target(
-                            b,
-                            &below(&transition_path(phase, j), Seg::Index(1)),
-                            target,
-                            &index,
-                            &names,
-                        )
-                    })
-                    .collect::<Vec<_>>()
-            };
-        let guard_targets = targets(b, None, &self.guards);
-        let phase_targets: Vec<Vec<Option<Target>>> = self
-            .phases
+    /// The phases no transition leads to from `start` (targets all resolved).
+    fn unreachable(
+        &self,
+        start: usize,
+        phase_targets: &[Vec<Option<Target>>],
+        guard_targets: &[Option<Target>],
+    ) -> Vec<FormError> {
+        let phase_of = |t: &Option<Target>| match t {
+            Some(Target::Phase(p)) => Some(*p),
+            _ => None,
+        };
+        let edges: Vec<Vec<usize>> = phase_targets
             .iter()
-            .enumerate()
-            .map(|(i, p)| targets(b, Some(i), &p.on))
+            .map(|ts| ts.iter().filter_map(phase_of).collect())
             .collect();
-        let unresolved = guard_targets
-            .iter()
-            .chain(phase_targets.iter().flatten())
-            .any(Option::is_none);
+        let guard_phases: Vec<usize> = guard_targets.iter().filter_map(phase_of).collect();
+        reachable(start, &edges, &guard_phases)
+            .into_iter()
+            .enumerate()
+            .filter(|&(_, reached)| !reached)
+            .map(|(i, _)| {
+                FormError::new(format!(
+                    "phase `{}` is unreachable: no transition from `{}` leads to it",
+                    self.phases[i].name, self.start
+                ))
+                .with_help("add a transition to it, or remove it")
+                .at(&name_path(i))
+            })
+            .collect()
+    }
 
-        if let Some(start) = start.filter(|_| !unresolved && problems.is_empty()) {
-            let phase_of = |t: &Option<Target>| match t {
-                Some(Target::Phase(p)) => Some(*p),
-                _ => None,
-            };
-            let edges: Vec<Vec<usize>> = phase_targets
-                .iter()
-                .map(|ts| ts.iter().filter_map(phase_of).collect())
-                .collect();
-            let guard_phases: Vec<usize> = guard_targets.iter().filter_map(phase_of).collect();
-            for (i, reached) in reachable(start, &edges, &guard_phases)
-                .into_iter()
-                .enumerate()
-            {
-                if !reached {
-                    problems.push(
-                        FormError::new(format!(
-                            "phase `{}` is unreachable: no transition from `{}` leads to it",
-                            self.phases[i].name, self.start
-                        ))
-                        .with_help("add a transition to it, or remove it")
-                        .at(&[
-                            Seg::Field("phases"),
-                            Seg::Index(i),
-                            Seg::Field("name"),
-                        ]),
-                    );
-                }
-            }
-        }
-        let guard_events: Vec<&V::Event> = self.guards.iter().map(|(e, _)| e).collect();
+    /// The transitions that can never fire: an earlier one of their phase, or a guard,
+    /// waits on the same event and is taken first.
+    fn never_firing(&self) -> Vec<FormError> {
+        let guard_events: Vec<&E> = self.guards.iter().map(|(e, _)| e).collect();
+        let mut problems = Vec::new();
         for (i, p) in self.phases.iter().enumerate() {
-            let events: Vec<&V::Event> = p.on.iter().map(|(e, _)| e).collect();
+            let events: Vec<&E> = p.on.iter().map(|(e, _)| e).collect();
             for (j, shadow) in shadowed(&events, &guard_events).into_iter().enumerate() {
                 let Some(shadow) = shadow else { continue };
                 let (by, what) = match shadow {
@@ -201,7 +179,8 @@ impl<V: Vocabulary> NodeForm<V> for PhasesForm<V::Node, V::Event> {
                 };
                 problems.push(
                     FormError::new(format!(
-                        "transition {j} of phase `{}` can never fire: {what} waits on the same event and is taken first",
+                        "transition {j} of phase `{}` can never fire: {what} waits on the same \
+                         event and is taken first",
                         p.name
                     ))
                     .with_help("remove it, or wait on a different event")
@@ -210,47 +189,59 @@ impl<V: Vocabulary> NodeForm<V> for PhasesForm<V::Node, V::Event> {
                 );
             }
         }
+        problems
+    }
+}
 
-        let mut failed = unresolved || !problems.is_empty();
+impl<V: Vocabulary> NodeForm<V> for PhasesForm<V::Node, V::Event> {
+    fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {
+        let (index, start, mut problems) = self.names();
+        let names: Vec<&str> = self.phases.iter().map(|p| p.name.as_str()).collect();
+        if start.is_none() && !self.phases.is_empty() {
+            let mut e = FormError::new(format!("there is no phase `{}`", self.start))
+                .at(&[Seg::Field("start")]);
+            e.help = b.did_you_mean(&self.start, &names);
+            problems.push(e);
+        }
+        // Targets first: the graph checks need every target resolved.
+        let targets = |b: &mut dyn Builder<V>, phase, on: &Written<V::Event>| {
+            let at = |j| below(&transition_path(phase, j), Seg::Index(1));
+            on.iter()
+                .enumerate()
+                .map(|(j, (_, target))| resolve_target(b, &at(j), target, &index, &names))
+                .collect::<Vec<_>>()
+        };
+        let guard_targets = targets(b, None, &self.guards);
+        let phase_targets: Vec<Vec<Option<Target>>> = (self.phases.iter().enumerate())
+            .map(|(i, p)| targets(b, Some(i), &p.on))
+            .collect();
+        let resolved = (guard_targets.iter())
+            .chain(phase_targets.iter().flatten())
+            .all(Option::is_some);
+        if let Some(start) = start.filter(|_| resolved && problems.is_empty()) {
+            problems.extend(self.unreachable(start, &phase_targets, &guard_targets));
+        }
+        problems.extend(self.never_firing());
+        let mut ok = resolved && problems.is_empty();
         problems.into_iter().for_each(|e| b.error(e));
 
         // Nodes and detectors, every one, so that all their errors are reported.
-        let mut built = true;
-        let mut transitions = |b: &mut dyn Builder<V>,
-                               phase: Option<usize>,
-                               on: &[(V::Event, TargetForm)],
-                               targets: &[Option<Target>]| {
-            let mut out = Vec::with_capacity(on.len());
-            for (j, ((event, _), target)) in on.iter().zip(targets).enumerate() {
-                let detector = b.detector(&below(&transition_path(phase, j), Seg::Index(0)), event);
-                match (detector, target) {
-                    (Some(detector), Some(target)) => out.push(Transition {
-                        detector,
-                        target: *target,
-                    }),
-                    _ => built = false,
-                }
-            }
-            out
-        };
-        let guards = transitions(b, None, &self.guards, &guard_targets);
+        let guards = transitions(b, None, &self.guards, &guard_targets, &mut ok);
         let mut phases = Vec::with_capacity(self.phases.len());
         for (i, p) in self.phases.iter().enumerate() {
-            let node = b.node(
-                &[Seg::Field("phases"), Seg::Index(i), Seg::Field("run")],
-                &p.run,
-            );
-            let on = transitions(b, Some(i), &p.on, &phase_targets[i]);
+            let run = [Seg::Field("phases"), Seg::Index(i), Seg::Field("run")];
+            let node = b.node(&run, &p.run);
+            let on = transitions(b, Some(i), &p.on, &phase_targets[i], &mut ok);
             match node {
                 Some(node) => phases.push(Phase {
                     name: p.name.clone(),
                     node,
                     on,
                 }),
-                None => failed = true,
+                None => ok = false,
             }
         }
-        if failed || !built {
+        if !ok {
             return None;
         }
         match Phases::new(phases, start?, guards) {
@@ -261,6 +252,29 @@ impl<V: Vocabulary> NodeForm<V> for PhasesForm<V::Node, V::Event> {
             }
         }
     }
+}
+
+/// The detectors of a phase's transitions (`phase` `None`: the guards) with their
+/// resolved targets; `ok` becomes false if any could not be built.
+fn transitions<V: Vocabulary>(
+    b: &mut dyn Builder<V>,
+    phase: Option<usize>,
+    on: &Written<V::Event>,
+    targets: &[Option<Target>],
+    ok: &mut bool,
+) -> Vec<Transition> {
+    let mut out = Vec::with_capacity(on.len());
+    for (j, ((event, _), target)) in on.iter().zip(targets).enumerate() {
+        let detector = b.detector(&below(&transition_path(phase, j), Seg::Index(0)), event);
+        match (detector, target) {
+            (Some(detector), Some(target)) => out.push(Transition {
+                detector,
+                target: *target,
+            }),
+            _ => *ok = false,
+        }
+    }
+    out
 }
 
 /// A transition's target as an index, or an error at `at`.
