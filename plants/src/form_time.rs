@@ -19,9 +19,3 @@ pub fn physics_step(s: f64, field: &'static str) -> Result<Nanos, FormError> {
         .filter(|&n| n > 0)
         .ok_or_else(|| FormError::new(format!("{field} rounds to 0 ns")).at(&[Seg::Field(field)]))
 }
-
-/// The time span `s` written in the field `field`.
-pub fn span(s: f64, field: &'static str) -> Result<Nanos, FormError> {
-    seconds_to_nanos(s)
-        .ok_or_else(|| FormError::new(format!("{field} is out of range")).at(&[Seg::Field(field)]))
-}

@@ -86,18 +86,9 @@ crate::form! {
 
 impl<V: Vocabulary> NodeForm<V> for TimeoutForm<V::Node> {
     fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {
-        let s = self.seconds;
-        let limit_ns = seconds_to_nanos(s);
-        let child = b.node(&[Seg::Field("node")], &self.node);
-        let Some(limit_ns) = limit_ns else {
-            b.error(
-                FormError::new(format!(
-                    "`seconds` is out of range: {s:e} s does not fit the nanosecond clock"
-                ))
-                .at(&[Seg::Field("seconds")]),
-            );
-            return None;
-        };
-        Some(Box::new(Timeout::new(child?, limit_ns)))
+        // At most an hour (checked as read), so the limit always fits the clock.
+        let limit_ns = seconds_to_nanos(self.seconds).unwrap_or(Nanos::MAX);
+        let child = b.node(&[Seg::Field("node")], &self.node)?;
+        Some(Box::new(Timeout::new(child, limit_ns)))
     }
 }

@@ -2,10 +2,10 @@
 
 use crate::detector::Detector;
 use crate::event_kind::EventKind;
-use crate::form::check::positive;
-use crate::form::{Builder, EventForm, FormError, Seg, Vocabulary};
+use crate::form::check::{nanos_at, positive};
+use crate::form::{Builder, EventForm, Vocabulary};
 use crate::node::{Status, TickContext};
-use crate::time::{Nanos, seconds_to_nanos};
+use crate::time::Nanos;
 
 /// Fires once `delay_ns` has passed since the phase was entered (for guards: since the
 /// task started).
@@ -50,16 +50,12 @@ crate::form! {
 impl<V: Vocabulary> EventForm<V> for AfterForm {
     const KIND: EventKind = EventKind::AFTER;
     fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Detector>> {
-        let s = self.seconds;
-        let Some(delay_ns) = seconds_to_nanos(s) else {
-            b.error(
-                FormError::new(format!(
-                    "`seconds` is out of range: {s:e} s does not fit the nanosecond clock"
-                ))
-                .at(&[Seg::Field("seconds")]),
-            );
-            return None;
-        };
-        Some(Box::new(After::new(delay_ns)))
+        match nanos_at("seconds", self.seconds) {
+            Ok(delay_ns) => Some(Box::new(After::new(delay_ns))),
+            Err(e) => {
+                b.error(e);
+                None
+            }
+        }
     }
 }

@@ -2,7 +2,19 @@
 //! the file writes it (for the message) and its value, and runs while the file is read,
 //! so ron reports the error at the value's line and column.
 
-use super::error::FormError;
+use super::error::{FormError, Seg};
+use crate::time::{Nanos, seconds_to_nanos};
+
+/// The seconds written in the field `name` on the nanosecond clock, or an error at that
+/// field (for a span no check bounded small enough to fit).
+pub fn nanos_at(name: &'static str, seconds: f64) -> Result<Nanos, FormError> {
+    seconds_to_nanos(seconds).ok_or_else(|| {
+        FormError::new(format!(
+            "`{name}` is out of range: {seconds:e} s does not fit the nanosecond clock"
+        ))
+        .at(&[Seg::Field(name)])
+    })
+}
 
 /// Every number must be finite (applied to every number of every form).
 pub fn finite(name: &'static str, x: &f64) -> Result<(), FormError> {

@@ -4,14 +4,14 @@
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector2, Vector3};
 use serde::Deserialize;
 
-use deft_framework::form::check::{non_negative, positive};
+use deft_framework::form::check::{nanos_at, non_negative, positive};
 use deft_framework::form::{Documented, FormError, ItemDoc, PlantForm, Seg};
 use deft_framework::{N_AXES, Plant, SampleRate};
 
 use super::config::{BoxConfig, IntegratorConfig};
 use super::plant::IntegratorPlant;
 use super::start::start_overlap;
-use crate::form_time::{period, physics_step, span};
+use crate::form_time::{period, physics_step};
 
 deft_framework::form! {
     /// The tool frame as a velocity integrator (the robot model of §4.2.1) with optional
@@ -168,7 +168,7 @@ impl IntegratorForm {
         };
         config.finger_force_sensor.rate = SampleRate {
             period_ns: period(self.finger_force_rate_hz, "finger_force_rate_hz")?,
-            latency_ns: span(self.finger_force_latency, "finger_force_latency")?,
+            latency_ns: nanos_at("finger_force_latency", self.finger_force_latency)?,
         };
         config.finger_force_sensor.noise_sigma_n = self.finger_force_noise;
         config.finger_force_sensor.resolution_n = self.finger_force_resolution;

@@ -1,6 +1,7 @@
 //! Debouncing over fresh samples: a condition must persist before a detector acts.
 
 use deft_framework::Nanos;
+use deft_framework::form::check::nanos_at;
 use deft_framework::form::{FormError, Seg};
 
 /// How long a condition must persist before a detector acts on it: on `samples`
@@ -52,7 +53,7 @@ impl Debounce {
         };
         Ok(Debounce {
             samples,
-            hold_ns: super::form::nanos("hold", hold_s)?,
+            hold_ns: nanos_at("hold", hold_s)?,
         })
     }
 }

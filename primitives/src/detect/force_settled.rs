@@ -1,10 +1,8 @@
 //! `ForceSettled`: the grasp force has settled at a value (the end of a load phase).
 
-use deft_framework::form::check::{duration, non_negative, positive};
-use deft_framework::form::{Builder, EventForm, FormError, Seg, Vocabulary};
-use deft_framework::{
-    AxisSet, Detector, EventKind, Nanos, Needs, SensorKind, Status, TickContext, seconds_to_nanos,
-};
+use deft_framework::form::check::{duration, nanos_at, non_negative, positive};
+use deft_framework::form::{Builder, EventForm, Vocabulary};
+use deft_framework::{AxisSet, Detector, EventKind, Nanos, Needs, SensorKind, Status, TickContext};
 
 /// The kind of event [`ForceSettled`] raises.
 pub const FORCE_SETTLED: EventKind = EventKind::new("ForceSettled");
@@ -30,16 +28,12 @@ impl<V: Vocabulary> EventForm<V> for ForceSettledForm {
     const KIND: EventKind = FORCE_SETTLED;
 
     fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Detector>> {
-        let Some(hold_ns) = seconds_to_nanos(self.hold) else {
-            let message = format!("`hold` is out of range: {:e} s", self.hold);
-            b.error(FormError::new(message).at(&[Seg::Field("hold")]));
-            return None;
-        };
-        Some(Box::new(ForceSettled {
+        let detector = nanos_at("hold", self.hold).map(|hold_ns| ForceSettled {
             form: self.clone(),
             hold_ns,
             settled_since_ns: None,
-        }))
+        });
+        super::form::boxed(detector, b)
     }
 }
 

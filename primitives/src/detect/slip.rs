@@ -4,7 +4,7 @@ use deft_framework::{
     AxisSet, Detector, EventKind, N_FINGERS, N_STRESS_STRIPS, Nanos, Needs, Status, TickContext,
 };
 
-use deft_framework::form::check::{duration, positive, positive_if_set};
+use deft_framework::form::check::{duration, nanos_at, positive, positive_if_set};
 use deft_framework::form::{Builder, EventForm, FormError, Seg, Vocabulary};
 
 use super::FingerChoice::{self, Any};
@@ -78,7 +78,7 @@ impl SlipForm {
             Debounce::from_form(self.debounce, self.hold)?,
         )
         .with_strips(self.strips.mask())
-        .with_settle_ns(super::form::nanos("settle", self.settle)?)
+        .with_settle_ns(nanos_at("settle", self.settle)?)
         .with_transient_v(self.transient)
         .assuming_contact(self.assume_contact))
     }
