@@ -30,6 +30,7 @@ pub mod phases;
 pub mod plant;
 pub mod runner;
 pub mod sample;
+pub mod store;
 pub mod testing;
 pub mod time;
 pub mod trace;

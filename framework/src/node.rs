@@ -6,6 +6,7 @@ use crate::effort::Effort;
 use crate::event_kind::EventSet;
 use crate::needs::Needs;
 use crate::percepts::Percepts;
+use crate::store::{SlotId, StoredValue, TickWrites};
 use crate::time::Nanos;
 
 /// What a node reports after a tick.
@@ -42,6 +43,7 @@ impl Status {
 pub struct TickLog {
     events: Cell<EventSet>,
     phase: Cell<Option<u16>>,
+    writes: Cell<TickWrites>,
 }
 
 impl TickLog {
@@ -49,6 +51,19 @@ impl TickLog {
     pub fn clear(&self) {
         self.events.set(EventSet::EMPTY);
         self.phase.set(None);
+        self.writes.set(TickWrites::default());
+    }
+
+    /// Notes that a value was stored (see [`crate::store`]).
+    pub fn note_write(&self, slot: SlotId, value: StoredValue) {
+        let mut w = self.writes.get();
+        w.push(slot, value);
+        self.writes.set(w);
+    }
+
+    /// Values stored this tick.
+    pub fn writes(&self) -> TickWrites {
+        self.writes.get()
     }
 
     /// Notes that events fired.
@@ -135,10 +150,41 @@ pub trait Node: Send {
     fn phase_names(&self) -> Vec<String> {
         Vec::new()
     }
+
+    /// The task's stored values by name, with what each holds now (`None`: not yet
+    /// stored), if this node is the root of a task that stores values.
+    fn stored(&self) -> Vec<(String, Option<StoredValue>)> {
+        Vec::new()
+    }
 }
 
 impl std::fmt::Debug for dyn Node {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(self.name())
+    }
+}
+
+/// A boxed node is a node (so a built tree can go straight into a [`crate::Harness`]).
+impl<N: Node + ?Sized> Node for Box<N> {
+    fn name(&self) -> &'static str {
+        (**self).name()
+    }
+    fn needs(&self) -> Needs {
+        (**self).needs()
+    }
+    fn start(&mut self, ctx: &TickContext) {
+        (**self).start(ctx);
+    }
+    fn tick(&mut self, ctx: &TickContext, effort: &mut Effort) -> Status {
+        (**self).tick(ctx, effort)
+    }
+    fn halt(&mut self, ctx: &TickContext) {
+        (**self).halt(ctx);
+    }
+    fn phase_names(&self) -> Vec<String> {
+        (**self).phase_names()
+    }
+    fn stored(&self) -> Vec<(String, Option<StoredValue>)> {
+        (**self).stored()
     }
 }

@@ -93,7 +93,8 @@ impl<'a> Runner<'a> {
         let period_ns = spec.control_period_ns.max(1);
         let (actuated, modes) = (spec.actuated, spec.modes.union(ModeSet::VELOCITY));
         let ticks = config.duration_ns.div_ceil(period_ns) as usize + 1;
-        let trace = Trace::with_capacity(root.phase_names(), ticks);
+        let mut trace = Trace::with_capacity(root.phase_names(), ticks);
+        trace.stored_names = root.stored().into_iter().map(|(name, _)| name).collect();
         let mut percepts = Percepts::default();
         plant.sense(&mut percepts);
         let log = TickLog::default();
@@ -141,6 +142,7 @@ impl<'a> Runner<'a> {
             time_ns: self.now_ns,
             phase: self.log.phase(),
             events: self.log.events(),
+            writes: self.log.writes(),
             status,
             command: command.velocity,
             mode: command.mode.kind(),

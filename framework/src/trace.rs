@@ -10,6 +10,7 @@ use crate::event_kind::EventSet;
 use crate::node::Status;
 use crate::percepts::Percepts;
 use crate::plant::GroundTruth;
+use crate::store::TickWrites;
 use crate::time::{Nanos, nanos_to_seconds};
 
 /// One control tick.
@@ -21,6 +22,8 @@ pub struct TraceRow {
     pub phase: Option<u16>,
     /// Events that fired.
     pub events: EventSet,
+    /// Values stored this tick.
+    pub writes: TickWrites,
     /// What the root node reported.
     pub status: Status,
     /// The command sent to the plant.
@@ -39,6 +42,8 @@ pub struct TraceRow {
 pub struct Trace {
     /// Names of the root's phases, indexed by [`TraceRow::phase`].
     pub phase_names: Vec<String>,
+    /// Names of the task's stored values, indexed by slot.
+    pub stored_names: Vec<String>,
     rows: Vec<TraceRow>,
 }
 
@@ -47,8 +52,20 @@ impl Trace {
     pub fn with_capacity(phase_names: Vec<String>, ticks: usize) -> Self {
         Trace {
             phase_names,
+            stored_names: Vec::new(),
             rows: Vec::with_capacity(ticks),
         }
+    }
+
+    /// What a row stored, as `name=value` items separated by `; ` ("" if nothing).
+    pub fn stored_text(&self, row: &TraceRow) -> String {
+        (row.writes.iter())
+            .map(|(slot, value)| {
+                let name = self.stored_names.get(usize::from(slot.0));
+                format!("{}={value}", name.map_or("?", String::as_str))
+            })
+            .collect::<Vec<_>>()
+            .join("; ")
     }
 
     /// Appends a row (dropped, never reallocating, if the buffer is full).
@@ -83,6 +100,11 @@ impl Trace {
                 match f {
                     Field::Num(x) if x.is_finite() => line.push_str(&format!("{x}")),
                     Field::Num(_) => {}
+                    Field::Text(t) if t.contains([',', '"']) => {
+                        line.push('"');
+                        line.push_str(&t.replace('"', "\"\""));
+                        line.push('"');
+                    }
                     Field::Text(t) => line.push_str(t),
                 }
             }
@@ -128,6 +150,7 @@ impl Trace {
             Field::Num(nanos_to_seconds(row.time_ns)),
             Field::Text(self.phase_name(row).to_owned()),
             Field::Text(events),
+            Field::Text(self.stored_text(row)),
             Field::Text(row.status.name().to_owned()),
         ];
         f.extend(row.command.iter().map(|&x| Field::Num(x)));
@@ -143,11 +166,12 @@ enum Field {
     Text(String),
 }
 
-/// The columns of the trace before the percepts: time, phase, events, status, the
+/// The columns of the trace before the percepts: time, phase, events, the values
+/// stored (`name=value; …`), status, the
 /// command (tool frame) and its mode.
-const LEADING: [&str; 12] = [
-    "t_s", "phase", "events", "status", "cmd_vx", "cmd_vy", "cmd_vz", "cmd_wx", "cmd_wy", "cmd_wz",
-    "cmd_grip", "mode",
+const LEADING: [&str; 13] = [
+    "t_s", "phase", "events", "stored", "status", "cmd_vx", "cmd_vy", "cmd_vz", "cmd_wx", "cmd_wy",
+    "cmd_wz", "cmd_grip", "mode",
 ];
 
 /// Column names of the CSV trace (and keys of the JSON Lines trace), in order: the

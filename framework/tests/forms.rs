@@ -54,6 +54,7 @@ struct TestBuilder {
     path: Vec<Seg>,
     errors: Vec<FormError>,
     plant: Option<PlantSpec>,
+    flow: deft_framework::store::FlowRecorder,
 }
 
 impl TestBuilder {
@@ -97,6 +98,28 @@ impl Builder<Test> for TestBuilder {
             TestEvent::After(f) => EventForm::<Test>::build(f, b),
             TestEvent::ForceAbove(f) => EventForm::<Test>::build(f, b),
         })
+    }
+
+    fn store_write(
+        &mut self,
+        at: &[Seg],
+        name: &str,
+        ty: deft_framework::store::ValueType,
+    ) -> Option<deft_framework::store::StoreWriter> {
+        self.flow.write(at, name, ty).ok()
+    }
+
+    fn store_read(
+        &mut self,
+        at: &[Seg],
+        name: &str,
+        ty: deft_framework::store::ValueType,
+    ) -> Option<deft_framework::store::StoreReader> {
+        self.flow.read(at, name, ty).ok()
+    }
+
+    fn flow(&mut self) -> &mut deft_framework::store::FlowRecorder {
+        &mut self.flow
     }
 
     fn word_at(&self, _: &[Seg]) -> String {

@@ -320,11 +320,18 @@ fn the_jsonl_has_one_object_per_tick_with_the_csv_keys() {
 #[test]
 fn missing_channels_are_empty_in_csv_and_null_in_json_and_events_are_named() {
     let mut trace = Trace::with_capacity(vec!["approach".into(), "grasp".into()], 2);
+    trace.stored_names = vec!["grasp_force".into()];
+    let mut writes = deft_framework::store::TickWrites::default();
+    writes.push(
+        deft_framework::store::SlotId(0),
+        deft_framework::store::StoredValue::Scalar(2.2),
+    );
     let row = TraceRow {
         time_ns: 20 * MS,
         phase: Some(1),
         events: EventSet::of(deft_framework::EventKind::new("Contact"))
             .union(EventSet::of(deft_framework::EventKind::DONE)),
+        writes,
         status: Status::Running,
         command: deft_framework::AxisVector::zeros(),
         mode: ModeKind::ForceFloat,
@@ -342,6 +349,7 @@ fn missing_channels_are_empty_in_csv_and_null_in_json_and_events_are_named() {
     let col = |name: &str| csv_header().iter().position(|h| h == name).unwrap();
     assert_eq!(fields[col("phase")], "grasp");
     assert_eq!(fields[col("events")], "Contact Done");
+    assert_eq!(fields[col("stored")], "grasp_force=2.200000");
     assert_eq!(fields[col("mode")], "ForceFloat");
     for name in [
         "tool_x",
@@ -357,6 +365,7 @@ fn missing_channels_are_empty_in_csv_and_null_in_json_and_events_are_named() {
     let text = jsonl(&trace);
     let obj: serde_json::Value = serde_json::from_str(text.lines().next().unwrap()).unwrap();
     assert_eq!(obj["events"], serde_json::json!(["Contact", "Done"]));
+    assert_eq!(obj["stored"], "grasp_force=2.200000");
     assert_eq!(obj["phase"], "grasp");
     assert!(obj["tool_x"].is_null() && obj["object_yaw"].is_null());
     assert_eq!(obj["true_finger0_force"].as_f64(), Some(0.0));
@@ -391,6 +400,7 @@ fn the_trace_header_names_every_channel() {
         "t_s",
         "phase",
         "events",
+        "stored",
         "status",
         "cmd_vx",
         "cmd_vy",
@@ -445,7 +455,7 @@ fn the_trace_header_names_every_channel() {
     ]
     .map(String::from)
     .to_vec();
-    assert_eq!(&header[..4], ["t_s", "phase", "events", "status"]);
+    assert_eq!(&header[..5], ["t_s", "phase", "events", "stored", "status"]);
     header.sort();
     expected.sort();
     assert_eq!(header, expected);

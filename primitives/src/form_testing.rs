@@ -2,6 +2,7 @@
 //! building it through a builder that knows no other forms.
 
 use deft_framework::form::{Builder, EventForm, FormError, NodeForm, Seg, Vocabulary};
+use deft_framework::store::{FlowRecorder, StoreReader, StoreWriter, ValueType};
 use deft_framework::{
     Detector, Effort, Harness, Needs, Node, Percepts, PlantSpec, Status, TickContext,
 };
@@ -16,10 +17,13 @@ impl Vocabulary for NoVocabulary {
     type Event = ();
 }
 
-/// Collects the errors a form reports while it is built.
+/// Collects the errors a form reports while it is built, and its stored values.
 #[derive(Default)]
 pub struct TestBuilder {
     pub errors: Vec<FormError>,
+    /// What `word_at` answers (a test of `Stored(...)` sets it to `Stored`).
+    pub word: String,
+    pub flow: FlowRecorder,
 }
 
 impl Builder<NoVocabulary> for TestBuilder {
@@ -36,10 +40,25 @@ impl Builder<NoVocabulary> for TestBuilder {
         None
     }
     fn word_at(&self, _: &[Seg]) -> String {
-        String::new()
+        self.word.clone()
     }
     fn did_you_mean(&self, _: &str, _: &[&str]) -> Option<String> {
         None
+    }
+    fn store_write(&mut self, at: &[Seg], name: &str, ty: ValueType) -> Option<StoreWriter> {
+        self.flow
+            .write(at, name, ty)
+            .map_err(|e| self.errors.push(e))
+            .ok()
+    }
+    fn store_read(&mut self, at: &[Seg], name: &str, ty: ValueType) -> Option<StoreReader> {
+        self.flow
+            .read(at, name, ty)
+            .map_err(|e| self.errors.push(e))
+            .ok()
+    }
+    fn flow(&mut self) -> &mut FlowRecorder {
+        &mut self.flow
     }
 }
 

@@ -7,6 +7,7 @@
 //! - [`grasp`]: the force-feedback grasp primitives of §4.2.2 (eq 4.3–4.5) on the
 //!   fingers' normal-force channel.
 //! - [`detect`]: contact, break-of-contact and slip detectors (§2.3–2.4).
+//! - [`measure`]: nodes that store what they measure for later nodes (`into:`).
 //!
 //! Every primitive and detector declares its file form (`MoveToForm as "MoveTo"`, …,
 //! [`detect::ContactForm`], …) in its own file, with the field names, defaults, checks
@@ -17,6 +18,7 @@
 pub mod analysis;
 pub mod detect;
 pub mod grasp;
+pub mod measure;
 pub mod motion;
 pub mod perception;
 
@@ -27,4 +29,5 @@ pub use grasp::{
     IncreaseGraspForce, IncreaseGraspForceForm, MakeContact, MakeContactForm, MakeTwoFingerContact,
     MakeTwoFingerContactForm,
 };
+pub use measure::{LineYaw, LineYawForm, Measurand, Measure, MeasureForm};
 pub use motion::{MoveTo, MoveToForm, StayOnLine, StayOnLineForm, TurnTo, TurnToForm};

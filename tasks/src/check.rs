@@ -14,6 +14,8 @@ pub struct Checker<'a> {
     path: Vec<Seg>,
     /// Everything found so far, in order of discovery.
     pub errors: Vec<Diagnostic>,
+    /// Warnings: printed, but the file is still used.
+    pub warnings: Vec<Diagnostic>,
 }
 
 impl<'a> Checker<'a> {
@@ -24,6 +26,7 @@ impl<'a> Checker<'a> {
             spans,
             path: Vec::new(),
             errors: Vec::new(),
+            warnings: Vec::new(),
         }
     }
 
@@ -58,6 +61,19 @@ impl<'a> Checker<'a> {
             })
             .collect();
         self.spans.locate_prefix(&path)
+    }
+
+    /// The path of the current value.
+    pub fn path(&self) -> &[Seg] {
+        &self.path
+    }
+
+    /// Records a warning at its place below the current value.
+    pub fn warn(&mut self, e: FormError) {
+        let before = self.errors.len();
+        self.report(e);
+        let warning = self.errors.remove(before).into_warning();
+        self.warnings.push(warning);
     }
 
     /// Records an error at the current value.

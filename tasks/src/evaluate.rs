@@ -3,6 +3,7 @@
 use std::time::Instant;
 
 use deft_framework::form::{NonNegative, Positive};
+use deft_framework::store::StoredValue;
 use deft_framework::{Metrics, Outcome, RunConfig, Runner, Trace, seconds_to_nanos};
 use serde::Serialize;
 
@@ -80,6 +81,8 @@ pub struct RunReport {
     pub expectations: Vec<ExpectationResult>,
     /// The thesis rows it reproduces.
     pub thesis_rows: Vec<ThesisRow>,
+    /// The task's stored values at the end, by name (`None`: never stored).
+    pub stored: Vec<(String, Option<StoredValue>)>,
     /// Wall-clock time of the run, s.
     pub wall_time_s: f64,
 }
@@ -145,6 +148,7 @@ pub fn run(scenario: &mut LoadedScenario, seed: Option<u64>) -> RunReport {
         metrics,
         expectations,
         thesis_rows,
+        stored: scenario.root.stored(),
         wall_time_s,
     }
 }

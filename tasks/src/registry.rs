@@ -32,6 +32,8 @@ node_vocabulary! {
         MakeContact(prim::MakeContactForm),
         MakeTwoFingerContact(prim::MakeTwoFingerContactForm),
         IncreaseGraspForce(prim::IncreaseGraspForceForm),
+        Measure(prim::MeasureForm),
+        LineYaw(prim::LineYawForm),
     }
 }
 

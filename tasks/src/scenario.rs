@@ -8,6 +8,7 @@ use deft_framework::{Node, Plant};
 use crate::build::{build_task, build_task_counting};
 use crate::check::Checker;
 use crate::load::{Diagnostics, Parsed, load};
+use crate::source::Diagnostic;
 use crate::spec::{ScenarioSpec, TaskSource, TaskSpec};
 
 /// A scenario ready to run.
@@ -20,6 +21,8 @@ pub struct LoadedScenario {
     pub plant: Box<dyn Plant>,
     /// Its task's root node, built and checked against the plant.
     pub root: Box<dyn Node>,
+    /// What the checks warn of (the task still runs).
+    pub warnings: Vec<Diagnostic>,
 }
 
 /// Loads a scenario file and everything it refers to.
@@ -34,11 +37,13 @@ pub fn load_scenario(path: &Path) -> Result<LoadedScenario, Diagnostics> {
         }
     });
     let mut errors = std::mem::take(&mut c.errors);
+    let mut warnings = Vec::new();
     let root = match (&parsed.spec.task, &plant) {
         (_, None) => None,
         (TaskSource::Inline(task), Some(plant)) => {
             let root = c.field("task", |c| build_task(task, c, Some(plant.spec())));
             errors.append(&mut c.errors);
+            warnings.append(&mut c.warnings);
             root
         }
         (TaskSource::File(file), Some(plant)) => {
@@ -61,6 +66,7 @@ pub fn load_scenario(path: &Path) -> Result<LoadedScenario, Diagnostics> {
                     let mut tc = task.checker();
                     let root = build_task(&task.spec, &mut tc, Some(plant.spec()));
                     errors.append(&mut tc.errors);
+                    warnings.append(&mut tc.warnings);
                     root
                 }
                 Err(mut d) => {
@@ -77,26 +83,37 @@ pub fn load_scenario(path: &Path) -> Result<LoadedScenario, Diagnostics> {
             spec: parsed.spec,
             plant,
             root,
+            warnings,
         }),
         _ => Err(Diagnostics(errors)),
     }
 }
 
-/// Loads a task file and checks it (against a plant when given): the task, how many
-/// nodes its tree has, and its root's phase names.
-pub fn check_task(
-    path: &Path,
-    plant: Option<&dyn Plant>,
-) -> Result<(Parsed<TaskSpec>, usize, Vec<String>), Diagnostics> {
+/// A task file that passed its checks.
+pub struct CheckedTask {
+    /// The task.
+    pub task: Parsed<TaskSpec>,
+    /// How many nodes its tree has.
+    pub nodes: usize,
+    /// Its root's phase names.
+    pub phases: Vec<String>,
+    /// What the checks warn of.
+    pub warnings: Vec<Diagnostic>,
+}
+
+/// Loads a task file and checks it (against a plant when given).
+pub fn check_task(path: &Path, plant: Option<&dyn Plant>) -> Result<CheckedTask, Diagnostics> {
     let task: Parsed<TaskSpec> = load(path)?;
     let mut c: Checker = task.checker();
     let (root, nodes) = build_task_counting(&task.spec, &mut c, plant.map(|p| p.spec()));
-    let errors = c.errors;
+    let (errors, warnings) = (c.errors, c.warnings);
     match root {
-        Some(root) if errors.is_empty() => {
-            let phases = root.phase_names();
-            Ok((task, nodes, phases))
-        }
+        Some(root) if errors.is_empty() => Ok(CheckedTask {
+            phases: root.phase_names(),
+            task,
+            nodes,
+            warnings,
+        }),
         _ => Err(Diagnostics(errors)),
     }
 }

@@ -89,6 +89,15 @@ macro_rules! event_vocabulary {
                 }
             }
 
+            /// The event's name as files write it.
+            pub fn name(&self) -> &'static str {
+                use deft_framework::form::Documented;
+                match self {
+                    $( $name::$unit => <$unit_form>::DOC.name, )*
+                    $( $name::$variant(_) => <$form>::DOC.name, )*
+                }
+            }
+
             /// Every event's documentation, in the list's order.
             pub fn docs() -> Vec<deft_framework::form::ItemDoc> {
                 vec![

@@ -38,11 +38,14 @@ fn allocations_per_run(file: &str) -> (usize, usize, deft_framework::Outcome) {
 fn a_control_tick_allocates_nothing_after_start_up() {
     // The integrator example (phases, serial hand-overs, prioritised and orthogonal
     // combination, contact physics); the finger rig with the stress-rate tip and a
-    // stress-rate Contact detector; the rig with the tactile tip and F/T sensor.
+    // stress-rate Contact detector; the rig with the tactile tip and F/T sensor; a task
+    // that stores values and reads them.
     for file in [
         "reach_and_grasp.scenario.ron",
         "sensing/contact_detection.scenario.ron",
         "sensing/pin_translation.scenario.ron",
+        // Stored values: measured, written, read at a phase's start, traced.
+        "touch_yaw_and_grasp.scenario.ron",
     ] {
         let (allocations, ticks, outcome) = allocations_per_run(file);
         assert_eq!(outcome, deft_framework::Outcome::Succeeded, "{file}");

@@ -77,6 +77,7 @@ impl<N> FormValue for FallbackForm<N> {
 
 impl<V: Vocabulary> NodeForm<V> for FallbackForm<V::Node> {
     fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {
+        b.flow().sequence(crate::store::Sequencing::Alternatives);
         let children = super::build_children("Fallback", &self.0, b)?;
         Some(Box::new(Fallback::new(children)))
     }

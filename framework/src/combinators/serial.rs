@@ -70,6 +70,7 @@ impl<N> FormValue for SerialForm<N> {
 
 impl<V: Vocabulary> NodeForm<V> for SerialForm<V::Node> {
     fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {
+        b.flow().sequence(crate::store::Sequencing::InOrder);
         let children = super::build_children("Serial", &self.0, b)?;
         Some(Box::new(Serial::new(children)))
     }

@@ -44,7 +44,9 @@ impl FormValue for DoneForm {}
 
 impl<V: Vocabulary> EventForm<V> for DoneForm {
     const KIND: EventKind = EventKind::DONE;
-    fn build(&self, _: &mut dyn Builder<V>) -> Option<Box<dyn Detector>> {
+    fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Detector>> {
+        // Fires only once the phase's node is done: what that node stores is stored.
+        b.flow().implies_done();
         Some(Box::new(NodeDone))
     }
 }

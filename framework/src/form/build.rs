@@ -7,6 +7,7 @@ use crate::detector::Detector;
 use crate::event_kind::EventKind;
 use crate::node::Node;
 use crate::plant::{Plant, PlantSpec};
+use crate::store::{FlowRecorder, StoreReader, StoreWriter, ValueType};
 
 use super::doc::{Documented, ItemDoc};
 use super::error::{FormError, Seg};
@@ -39,6 +40,16 @@ pub trait Builder<V: Vocabulary> {
     fn word_at(&self, at: &[Seg]) -> String;
     /// A "did you mean …?" help for a name that is not one of `candidates`.
     fn did_you_mean(&self, found: &str, candidates: &[&str]) -> Option<String>;
+    /// Declares that the node being built stores a `ty` under `name` (written at `at`)
+    /// once it is done, or once it fires if it is a detector; `None` after reporting a
+    /// problem. See [`crate::store`].
+    fn store_write(&mut self, at: &[Seg], name: &str, ty: ValueType) -> Option<StoreWriter>;
+    /// Declares that the node being built reads the `ty` stored under `name` (written at
+    /// `at`) when it starts; `None` after reporting a problem.
+    fn store_read(&mut self, at: &[Seg], name: &str, ty: ValueType) -> Option<StoreReader>;
+    /// The data flow being recorded, where a combinator says how it runs its children
+    /// ([`FlowRecorder::sequence`]) and a detector that it means "done".
+    fn flow(&mut self) -> &mut FlowRecorder;
 }
 
 /// A node's file form.

@@ -9,6 +9,7 @@ use serde::{Deserialize, Deserializer};
 use crate::form::check::non_empty;
 use crate::form::{Builder, FormError, FormValue, NodeForm, Seg, Vocabulary};
 use crate::node::Node;
+use crate::store::{Edge, PhaseEdges, PhaseFlow, Sequencing};
 
 use super::graph::{Shadow, reachable, shadowed};
 use super::{Phase, Phases, Target, Transition};
@@ -225,13 +226,36 @@ impl<V: Vocabulary> NodeForm<V> for PhasesForm<V::Node, V::Event> {
         let mut ok = resolved && problems.is_empty();
         problems.into_iter().for_each(|e| b.error(e));
 
-        // Nodes and detectors, every one, so that all their errors are reported.
+        // Nodes and detectors, every one, so that all their errors are reported; the
+        // flow of stored values learns the graph in terms of the children built.
+        let first = b.flow().children_so_far();
+        let edges = |first: usize, targets: &[Option<Target>]| -> Vec<Edge> {
+            (targets.iter().enumerate())
+                .filter_map(|(j, t)| {
+                    t.map(|target| Edge {
+                        detector: first + j,
+                        target,
+                    })
+                })
+                .collect()
+        };
+        let mut flow = PhaseFlow {
+            names: self.phases.iter().map(|p| p.name.clone()).collect(),
+            start: start.unwrap_or(0),
+            phases: Vec::with_capacity(self.phases.len()),
+            guards: edges(first, &guard_targets),
+        };
         let guards = transitions(b, None, &self.guards, &guard_targets, &mut ok);
         let mut phases = Vec::with_capacity(self.phases.len());
         for (i, p) in self.phases.iter().enumerate() {
             let run = [Seg::Field("phases"), Seg::Index(i), Seg::Field("run")];
+            let run_child = b.flow().children_so_far();
             let node = b.node(&run, &p.run);
             let on = transitions(b, Some(i), &p.on, &phase_targets[i], &mut ok);
+            flow.phases.push(PhaseEdges {
+                run: run_child,
+                on: edges(run_child + 1, &phase_targets[i]),
+            });
             match node {
                 Some(node) => phases.push(Phase {
                     name: p.name.clone(),
@@ -244,6 +268,7 @@ impl<V: Vocabulary> NodeForm<V> for PhasesForm<V::Node, V::Event> {
         if !ok {
             return None;
         }
+        b.flow().sequence(Sequencing::Phases(flow));
         match Phases::new(phases, start?, guards) {
             Ok(machine) => Some(Box::new(machine)),
             Err(e) => {

@@ -1,7 +1,8 @@
 //! `TurnTo`: servo the tool's yaw about the base vertical.
 
 use deft_framework::form::check::{non_negative, positive};
-use deft_framework::form::{Builder, NodeForm, Vocabulary};
+use deft_framework::form::{Builder, NodeForm, Seg, Vocabulary};
+use deft_framework::store::{Number, NumberForm, ValueType};
 use deft_framework::{AxisSet, Effort, Needs, Node, SensorKind, Status, TickContext};
 use nalgebra::Vector3;
 
@@ -9,8 +10,9 @@ deft_framework::form! {
     /// Turn the tool about the base vertical to a yaw (ω = gain·error, the short way
     /// round), on wx wy wz. Done while within `tolerance_deg`.
     TurnToForm as "TurnTo" {
-        /// Goal yaw about base z, degrees.
-        yaw_deg: f64,
+        /// Goal yaw about base z, degrees; or `Stored("name")`, an angle another node
+        /// stored (rad, read when this node starts; an `offset` is in degrees).
+        yaw_deg: NumberForm,
         /// Proportional gain, 1/s.
         #[check(non_negative)]
         gain: f64 = 1.0,
@@ -24,22 +26,35 @@ deft_framework::form! {
 /// `ω_z = gain · (yaw − ψ)` (error wrapped to (−π, π], so it turns the short way), as
 /// one task row over `wx wy wz`. Done while within `tolerance_deg`. The degrees are
 /// converted to radians where they are used (`f64::to_radians`, exact enough and the
-/// same number every tick), so the node keeps only what the file says.
+/// same number every tick). A stored goal is read when the node starts; with nothing
+/// stored the node fails rather than turn to a made-up yaw.
 #[derive(Clone, Debug)]
 pub struct TurnTo {
     form: TurnToForm,
+    yaw_rad: Number,
+    goal_known: bool,
 }
 
 impl TurnTo {
-    /// The node that runs `form`.
-    pub fn new(form: TurnToForm) -> Self {
-        TurnTo { form }
+    /// The node that runs `form`, turning to `yaw_rad` (the form's `yaw_deg` built).
+    pub fn new(form: TurnToForm, yaw_rad: Number) -> Self {
+        TurnTo {
+            form,
+            goal_known: matches!(yaw_rad, Number::Literal(_)),
+            yaw_rad,
+        }
     }
 }
 
 impl<V: Vocabulary> NodeForm<V> for TurnToForm {
-    fn build(&self, _: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {
-        Some(Box::new(TurnTo::new(self.clone())))
+    fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {
+        let yaw_rad = self.yaw_deg.build(
+            b,
+            &[Seg::Field("yaw_deg")],
+            ValueType::Angle,
+            1f64.to_radians(),
+        )?;
+        Some(Box::new(TurnTo::new(self.clone(), yaw_rad)))
     }
 }
 
@@ -62,13 +77,20 @@ impl Node for TurnTo {
         Needs::new(AxisSet::ROTATION, &[SensorKind::ToolPose])
     }
 
+    fn start(&mut self, _: &TickContext) {
+        self.goal_known = self.yaw_rad.start();
+    }
+
     fn tick(&mut self, ctx: &TickContext, effort: &mut Effort) -> Status {
+        if !self.goal_known {
+            return Status::Failed;
+        }
         let Some(tool) = super::tool(ctx.percepts) else {
             return Status::Running;
         };
         let yaw = tool.pose_in_base.rotation.euler_angles().2;
         let f = &self.form;
-        let error = wrap(f.yaw_deg.to_radians() - yaw);
+        let error = wrap(self.yaw_rad.get() - yaw);
         effort.push_row(super::angular_row(&tool, &Vector3::z()), f.gain * error);
         Status::done_if(error.abs() <= f.tolerance_deg.to_radians())
     }
@@ -82,11 +104,14 @@ mod tests {
 
     #[test]
     fn turns_the_short_way_round() {
-        let node = TurnTo::new(TurnToForm {
-            yaw_deg: 3f64.to_degrees(),
-            gain: 1.0,
-            tolerance_deg: 0.01f64.to_degrees(),
-        });
+        let node = TurnTo::new(
+            TurnToForm {
+                yaw_deg: NumberForm::Literal(3f64.to_degrees()),
+                gain: 1.0,
+                tolerance_deg: 0.01f64.to_degrees(),
+            },
+            Number::Literal(3.0),
+        );
         let mut h = Harness::new(node, 10_000_000);
         let step = h.tick(&super::super::percepts_at(Vector3::zeros(), -3.0));
         // From −3 to +3 rad the short way is −(2π − 6) rad.
@@ -105,12 +130,13 @@ mod tests {
     fn the_form_is_in_degrees_and_the_node_in_radians() {
         let form: TurnToForm = read("TurnTo(yaw_deg: 90.0)").unwrap();
         let expected = TurnToForm {
-            yaw_deg: 90.0,
+            yaw_deg: NumberForm::Literal(90.0),
             gain: 1.0,
             tolerance_deg: 0.5,
         };
         assert_eq!(form, expected);
-        let mut h = Harness::new(TurnTo::new(form.clone()), 10_000_000);
+        let literal = Number::Literal(90f64.to_radians());
+        let mut h = Harness::new(TurnTo::new(form.clone(), literal.clone()), 10_000_000);
         let step = h.tick(&super::super::percepts_at(Vector3::zeros(), 0.0));
         assert_eq!(step.effort.solve()[Axis::Wz.index()], 90f64.to_radians());
         // 0.4° off is within the default 0.5°.
@@ -120,7 +146,47 @@ mod tests {
             super::super::percepts_at(Vector3::zeros(), -2.0),
             super::super::percepts_at(Vector3::zeros(), 89.6f64.to_radians()),
         ];
-        assert_builds(&form, TurnTo::new(expected), &script);
+        assert_builds(&form, TurnTo::new(expected, literal), &script);
+    }
+
+    #[test]
+    fn a_stored_goal_is_read_as_the_node_starts() {
+        use crate::form_testing::TestBuilder;
+        use deft_framework::store::{SlotId, StoredValue};
+        let form: TurnToForm =
+            read("TurnTo(yaw_deg: Stored(name: \"box_yaw\", offset: 90.0), gain: 2.0)").unwrap();
+        let mut b = TestBuilder {
+            word: "Stored".into(),
+            ..TestBuilder::default()
+        };
+        let node = NodeForm::build(&form, &mut b).expect("a node");
+        let store = b.flow.store().clone();
+        store.set(SlotId(0), StoredValue::Angle(0.1));
+        let mut h = Harness::new(node, 10_000_000);
+        let step = h.tick(&super::super::percepts_at(Vector3::zeros(), 0.0));
+        // 0.1 rad stored, plus the 90° offset, times the gain.
+        let goal = 0.1 + 90f64.to_radians();
+        approx::assert_abs_diff_eq!(
+            step.effort.solve()[Axis::Wz.index()],
+            2.0 * goal,
+            epsilon = 1e-12
+        );
+        // Stored again, the value is read at the next start only.
+        store.set(SlotId(0), StoredValue::Angle(0.0));
+        let step = h.tick(&super::super::percepts_at(Vector3::zeros(), 0.0));
+        approx::assert_abs_diff_eq!(
+            step.effort.solve()[Axis::Wz.index()],
+            2.0 * goal,
+            epsilon = 1e-12
+        );
+        // Nothing stored: the node fails instead of turning to a made-up yaw.
+        store.clear();
+        let mut h = Harness::new(NodeForm::build(&form, &mut b).unwrap(), 10_000_000);
+        assert_eq!(
+            h.tick(&super::super::percepts_at(Vector3::zeros(), 0.0))
+                .status,
+            Status::Failed
+        );
     }
 
     #[test]

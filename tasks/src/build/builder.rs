@@ -1,6 +1,7 @@
 //! [`TaskBuilder`]: the framework's [`Builder`] over a file, through a [`Checker`].
 
 use deft_framework::form::{Builder, FormError, Seg};
+use deft_framework::store::{FlowRecorder, StoreReader, StoreWriter, ValueType};
 use deft_framework::{Detector, Node, PlantSpec};
 
 use super::plant_check::lacks;
@@ -17,16 +18,22 @@ pub struct TaskBuilder<'c, 'f> {
     plant: Option<&'c PlantSpec>,
     depth: usize,
     nodes: usize,
+    /// Length of the checker's path where the builder began: flow paths are relative to it.
+    base: usize,
+    flow: FlowRecorder,
 }
 
 impl<'c, 'f> TaskBuilder<'c, 'f> {
     /// A builder reporting to `c` (at the path `c` is at), checking against `plant`.
     pub fn new(c: &'c mut Checker<'f>, plant: Option<&'c PlantSpec>) -> Self {
+        let base = c.path().len();
         TaskBuilder {
             c,
             plant,
             depth: 0,
             nodes: 0,
+            base,
+            flow: FlowRecorder::new(),
         }
     }
 
@@ -35,12 +42,43 @@ impl<'c, 'f> TaskBuilder<'c, 'f> {
         self.nodes
     }
 
+    /// Checks the stored values of everything built (errors and warnings reported at
+    /// their values); the flow recorded, for the store's handle and names.
+    pub fn finish_flow(self) -> deft_framework::store::FlowReport {
+        if !self.c.errors.is_empty() {
+            // A tree that did not build is not analysed: its flow may lack children.
+            return deft_framework::store::FlowReport::default();
+        }
+        let store_report = self.flow.finish(&did_you_mean);
+        for e in &store_report.errors {
+            self.c.report(e.clone());
+        }
+        for w in &store_report.warnings {
+            self.c.warn(w.clone());
+        }
+        store_report
+    }
+
+    /// The store the built nodes' handles point into.
+    pub fn store(&self) -> std::sync::Arc<deft_framework::store::Store> {
+        self.flow.store().clone()
+    }
+
     /// Runs `f` with the checker at `at` below where it is.
     fn under<R>(&mut self, at: &[Seg], f: impl FnOnce(&mut Self) -> R) -> R {
         at.iter().for_each(|&s| self.c.push(s));
         let r = f(self);
         at.iter().for_each(|_| self.c.pop());
         r
+    }
+
+    /// The path of `at` below the current value, from where the builder began.
+    fn flow_path(&self, at: &[Seg]) -> Vec<Seg> {
+        self.c.path()[self.base..]
+            .iter()
+            .chain(at)
+            .copied()
+            .collect()
     }
 
     /// Reports `needs` the plant lacks, at the current value.
@@ -65,7 +103,9 @@ impl Builder<TaskVocabulary> for TaskBuilder<'_, '_> {
             b.depth += 1;
             b.nodes += 1;
             let before = b.c.errors.len();
+            let parent = b.flow.enter(spec.name());
             let node = spec.build(b);
+            b.flow.leave(parent);
             b.depth -= 1;
             // A need the plant lacks is reported at the deepest node that has it: a
             // combinator whose children all passed needs nothing they do not.
@@ -81,7 +121,10 @@ impl Builder<TaskVocabulary> for TaskBuilder<'_, '_> {
     fn detector(&mut self, at: &[Seg], spec: &EventSpec) -> Option<Box<dyn Detector>> {
         self.under(at, |b| {
             let before = b.c.errors.len();
-            let detector = spec.build(b)?;
+            let parent = b.flow.enter(spec.name());
+            let detector = spec.build(b);
+            b.flow.leave(parent);
+            let detector = detector?;
             b.check_plant(detector.kind().name(), detector.needs());
             (b.c.errors.len() == before).then_some(detector)
         })
@@ -101,5 +144,25 @@ impl Builder<TaskVocabulary> for TaskBuilder<'_, '_> {
 
     fn did_you_mean(&self, found: &str, candidates: &[&str]) -> Option<String> {
         did_you_mean(found, candidates)
+    }
+
+    fn store_write(&mut self, at: &[Seg], name: &str, ty: ValueType) -> Option<StoreWriter> {
+        let path = self.flow_path(at);
+        self.flow
+            .write(&path, name, ty)
+            .map_err(|e| self.c.report(e.at(at)))
+            .ok()
+    }
+
+    fn store_read(&mut self, at: &[Seg], name: &str, ty: ValueType) -> Option<StoreReader> {
+        let path = self.flow_path(at);
+        self.flow
+            .read(&path, name, ty)
+            .map_err(|e| self.c.report(e.at(at)))
+            .ok()
+    }
+
+    fn flow(&mut self) -> &mut FlowRecorder {
+        &mut self.flow
     }
 }

@@ -8,6 +8,7 @@ mod plant_check;
 
 pub use builder::{MAX_NODE_DEPTH, TaskBuilder};
 
+use deft_framework::store::StoreScope;
 use deft_framework::{Node, PlantSpec};
 
 use crate::check::Checker;
@@ -15,7 +16,8 @@ use crate::registry::TaskVocabulary;
 use crate::spec::TaskSpec;
 
 /// Builds a task's root node. `plant`, when given, is checked against what every node
-/// and detector needs. Errors go to `c`, at the path `c` is at (the task's position in
+/// and detector needs; stored values are checked (names, types, reads before writes),
+/// and a task that stores any gets a root that empties its store as each run starts. Errors go to `c`, at the path `c` is at (the task's position in
 /// its file); returns `None` if there were any.
 pub fn build_task(
     task: &TaskSpec,
@@ -35,7 +37,15 @@ pub fn build_task_counting(
     let (root, nodes) = c.field("root", |c| {
         let mut b = TaskBuilder::new(c, plant);
         let root = deft_framework::form::Builder::<TaskVocabulary>::node(&mut b, &[], &task.root);
-        (root, b.nodes_built())
+        let nodes = b.nodes_built();
+        let store = b.store();
+        let flow = b.finish_flow();
+        // Only a task that stores values gets the scope that empties its store per run.
+        let root = root.map(|root| match flow.names.is_empty() {
+            true => root,
+            false => Box::new(StoreScope::new(root, store, flow.names)) as Box<dyn Node>,
+        });
+        (root, nodes)
     });
     (if c.errors.len() > before { None } else { root }, nodes)
 }

@@ -47,7 +47,11 @@ pub fn check(path: &Path, plant_name: Option<&str>) -> Exit {
     };
     match kind {
         FileKind::Task => match check_task(path, plant.as_deref()) {
-            Ok((task, nodes, phases)) => {
+            Ok(checked) => {
+                let (task, nodes, phases) = (checked.task, checked.nodes, checked.phases);
+                for w in &checked.warnings {
+                    errln!("{w}");
+                }
                 let against = plant.as_ref().map_or(
                     " (not checked against a plant: use --plant NAME)".to_owned(),
                     |p| format!(", checked against plant {}", p.spec().name),
@@ -71,6 +75,9 @@ pub fn check(path: &Path, plant_name: Option<&str>) -> Exit {
             }
             match load_scenario(path) {
                 Ok(s) => {
+                    for w in &s.warnings {
+                        errln!("{w}");
+                    }
                     outln!(
                         "ok: scenario `{}` in {}: plant {}, seed {}, duration {} s, {} expectations, {} thesis rows",
                         s.spec.name,

@@ -43,6 +43,9 @@ pub fn run(path: &Path, trace: Option<&Path>, json: bool, seed: Option<u64>) -> 
             return Exit::BadInput;
         }
     };
+    for w in &scenario.warnings {
+        errln!("{w}");
+    }
     let report = evaluate::run(&mut scenario, seed);
     if let (Some(t), Some(format)) = (trace, format) {
         let written = File::create(t).and_then(|f| {

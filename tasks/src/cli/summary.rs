@@ -41,6 +41,11 @@ pub fn text(path: &Path, r: &RunReport) -> String {
         m.object_lift_m,
         m.final_object_yaw_deg
     );
+    for (i, (name, value)) in r.stored.iter().enumerate() {
+        let head = if i == 0 { "stored" } else { "" };
+        let value = value.map_or_else(|| "never stored".to_owned(), |v| v.to_string());
+        let _ = writeln!(s, "{head:<10} {name} = {value}");
+    }
     for (i, e) in r.expectations.iter().enumerate() {
         let head = if i == 0 { "expect" } else { "" };
         let mark = if e.pass { "ok  " } else { "FAIL" };
@@ -80,6 +85,7 @@ pub fn json(path: &Path, r: &RunReport) -> serde_json::Value {
         "metrics": r.metrics,
         "expectations": r.expectations,
         "thesis": r.thesis_rows,
+        "stored": r.stored.iter().map(|(name, value)| (name.clone(), value.map(|v| v.to_string()).into())).collect::<serde_json::Map<String, serde_json::Value>>(),
         "passed": r.passed(),
     })
 }

@@ -63,6 +63,8 @@ struct Shown {
     /// number: the primary one, the labels' ones, and a line between two
     /// shown lines one apart (which rustc prints rather than `...`).
     lines: Vec<(usize, String)>,
+    /// A warning: printed, but does not stop the file from being used.
+    warning: bool,
 }
 
 impl Diagnostic {
@@ -162,6 +164,18 @@ impl Diagnostic {
         &self.shown.labels
     }
 
+    /// This diagnostic as a warning rather than an error.
+    #[must_use]
+    pub fn into_warning(mut self) -> Diagnostic {
+        self.shown.warning = true;
+        self
+    }
+
+    /// Whether it is a warning.
+    pub fn is_warning(&self) -> bool {
+        self.shown.warning
+    }
+
     /// The rendered message, without colours; the same as its `Display`.
     pub fn render_plain(&self) -> String {
         self.to_string()
@@ -219,7 +233,12 @@ impl fmt::Display for Diagnostic {
             }
         }
 
-        let mut group = Group::with_title(Level::ERROR.primary_title(&self.message));
+        let level = if self.is_warning() {
+            Level::WARNING
+        } else {
+            Level::ERROR
+        };
+        let mut group = Group::with_title(level.primary_title(&self.message));
         match self.location {
             None => group = group.element(Origin::path(&path)),
             Some(loc) if self.source_line().is_none() => {
