@@ -207,6 +207,7 @@ fn guarded(guard_target: Target, phase_delay_ns: u64) -> Phases {
     let limit = ForceAbove {
         limit_n: 1.0,
         source: ForceSource::Finger(0),
+        into: None,
     };
     Phases::new(
         vec![
@@ -422,6 +423,7 @@ fn the_trace_records_the_events_that_fired_and_the_active_phase() {
             ForceAbove {
                 limit_n: 100.0,
                 source: ForceSource::AnyFinger,
+                into: None,
             },
             Target::Fail,
         )],
@@ -478,6 +480,7 @@ fn a_guard_and_a_transition_firing_together_are_both_noted_and_the_guard_wins() 
             ForceAbove {
                 limit_n: 2.0,
                 source: ForceSource::AnyFinger,
+                into: None,
             },
             Target::Fail,
         )],

@@ -196,3 +196,64 @@ fn the_box_yaw_is_measured_by_touch_and_the_jaws_turn_by_it() {
     assert!((rad.to_degrees() - 8.0).abs() < 1.0, "measured {yaw}");
     assert!(report["stored"]["touch_a"].is_string() && report["stored"]["touch_b"].is_string());
 }
+
+#[test]
+fn an_event_with_into_stores_for_the_phase_it_leads_to_only() {
+    let task = r#"Task(
+    name: "margin",
+    root: Phases(
+        start: "close",
+        phases: [
+            Phase(
+                name: "close",
+                run: MakeContact(speed: 0.01, threshold: 0.05),
+                on: [(ForceAbove(limit: 0.5, source: AnyFinger, into: "touch_force"), "hold"), (After(seconds: 3.0), "hold")],
+            ),
+            Phase(
+                name: "hold",
+                run: IncreaseGraspForce(force: Stored(name: "touch_force", scale: 2.0)),
+                on: [(Done, Succeed)],
+            ),
+        ],
+    ),
+)
+"#;
+    let dir = scratch("event");
+    // The timeout reaches `hold` without the event: an error, naming that path.
+    let (path, out) = check(&dir, task);
+    assert_error_at(
+        &out,
+        "error: `touch_force` may be read before it is stored: the phases `close` → `hold` reach it without storing it",
+        &location_of(&path, task, "Stored(name: \"touch_force\""),
+    );
+    // Only the event that stores it leads there: clean.
+    let task = task.replace(
+        ", (After(seconds: 3.0), \"hold\")",
+        ", (After(seconds: 3.0), Fail)",
+    );
+    let (_, out) = check(&dir, &task);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+}
+
+#[test]
+fn a_misspelt_stored_is_an_error_with_a_suggestion() {
+    let dir = scratch("misspelt");
+    let (path, text) = write_edited(
+        &dir,
+        "t.task.ron",
+        TASK,
+        "Stored(\"yaw\")",
+        "Stord(\"yaw\")",
+    );
+    let out = deft(&["check", path.to_str().unwrap()]);
+    assert_error_at(
+        &out,
+        "error: `Stord(...)` is not a number: write a number or `Stored(\"name\")`",
+        &location_of(&path, &text, "Stord"),
+    );
+    assert!(
+        out.stderr.contains("did you mean `Stored`?"),
+        "{}",
+        out.stderr
+    );
+}

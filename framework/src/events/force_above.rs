@@ -6,11 +6,12 @@ use crate::axes::AxisSet;
 use crate::detector::Detector;
 use crate::event_kind::EventKind;
 use crate::form::check::positive;
-use crate::form::{Builder, EventForm, FormError, FormValue, Vocabulary};
+use crate::form::{Builder, EventForm, FormError, FormValue, Seg, Vocabulary};
 use crate::needs::Needs;
 use crate::node::{Status, TickContext};
 use crate::percepts::N_FINGERS;
 use crate::percepts::SensorKind;
+use crate::store::{Quantity, StoreWriter, StoredValue, ValueType};
 
 // The bare variant name, so that the default reads in `deft list` as files write it.
 use self::ForceSourceForm::Any;
@@ -29,12 +30,14 @@ pub enum ForceSource {
 }
 
 /// Fires while a sensed force is above a limit.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct ForceAbove {
     /// The limit, N.
     pub limit_n: f64,
     /// The channel watched.
     pub source: ForceSource,
+    /// Where the force that crossed the limit is stored when it fires, if anywhere.
+    pub into: Option<StoreWriter>,
 }
 
 impl ForceAbove {
@@ -64,7 +67,13 @@ impl Detector for ForceAbove {
         Needs::new(AxisSet::EMPTY, sensors)
     }
     fn detect(&mut self, ctx: &TickContext, _: Status) -> bool {
-        self.force_n(ctx).is_some_and(|f| f > self.limit_n)
+        let Some(force_n) = self.force_n(ctx).filter(|&f| f > self.limit_n) else {
+            return false;
+        };
+        if let Some(into) = &self.into {
+            into.write(ctx, StoredValue::Scalar(force_n));
+        }
+        true
     }
 }
 
@@ -118,6 +127,9 @@ crate::form! {
         /// Which force: `Any` (largest of every force channel), `Wrist`, `AnyFinger`,
         /// or `Finger(0)` / `Finger(1)`.
         source: ForceSourceForm = Any,
+        /// A name to store the force that crossed the limit under (N) when it fires, for
+        /// `Stored("name")` in the phase it leads to.
+        into: Option<String> = None,
     }
 }
 
@@ -141,9 +153,48 @@ impl<V: Vocabulary> EventForm<V> for ForceAboveForm {
                 return None;
             }
         }
+        let into = match &self.into {
+            Some(name) => Some(b.store_write(
+                &[Seg::Field("into")],
+                name,
+                ValueType::Scalar(Quantity::Force),
+            )?),
+            None => None,
+        };
         Some(Box::new(ForceAbove {
             limit_n: self.limit,
             source,
+            into,
         }))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sample::Stamped;
+    use crate::store::{SlotId, Store};
+
+    #[test]
+    fn into_stores_the_force_that_crossed_the_limit() {
+        let store = Store::new();
+        let mut d = ForceAbove {
+            limit_n: 1.0,
+            source: ForceSource::AnyFinger,
+            into: Some(StoreWriter::new(store.clone(), SlotId(0))),
+        };
+        let forces = [0.5, 0.9, 1.3, 1.6];
+        let fired = crate::harness::run_detector(&mut d, 1_000_000, forces.len(), |t, p| {
+            let f = forces[(t / 1_000_000) as usize];
+            p.fingers[0].contact_force_n = Some(Stamped {
+                value: f,
+                sampled_ns: t,
+                fresh: true,
+            });
+            Status::Running
+        });
+        assert_eq!(fired, [false, false, true, true]);
+        // Stored on every tick it fires: the latest crossing force.
+        assert_eq!(store.get(SlotId(0)), Some(StoredValue::Scalar(1.6)));
     }
 }

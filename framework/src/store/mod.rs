@@ -12,12 +12,14 @@
 mod cells;
 mod flow;
 mod number;
+mod point;
 mod scope;
 mod value;
 
 pub use cells::{MAX_STORED, SlotId, SlotSet, Store, StoreReader, StoreWriter};
 pub use flow::{Edge, FlowRecorder, FlowReport, PhaseEdges, PhaseFlow, Sequencing};
 pub use number::{Number, NumberForm, literal_check};
+pub use point::{Point, PointForm};
 pub use scope::StoreScope;
 pub use value::{Quantity, StoredValue, ValueType};
 

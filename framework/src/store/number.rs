@@ -52,14 +52,7 @@ impl NumberForm {
                 offset,
                 scale,
             } => {
-                let word = b.word_at(at);
-                if word != "Stored" {
-                    let mut e = FormError::new(format!(
-                        "`{word}(...)` is not a number: write a number or `Stored(\"name\")`"
-                    ))
-                    .at(at);
-                    e.help = b.did_you_mean(&word, &["Stored"]);
-                    b.error(e);
+                if !written_as_stored(b, at, "a number") {
                     return None;
                 }
                 let reader = b.store_read(at, name, ty)?;
@@ -72,6 +65,27 @@ impl NumberForm {
             }
         }
     }
+}
+
+/// Whether the value at `at` is written `Stored(...)`, else an error there. (Read
+/// without the type's name, as ron hands a named tuple over, `Stred("x")` would pass as
+/// a stored value: the name is checked against the file's text.)
+pub(super) fn written_as_stored<V: Vocabulary>(
+    b: &mut dyn Builder<V>,
+    at: &[Seg],
+    what: &str,
+) -> bool {
+    let word = b.word_at(at);
+    if word == "Stored" {
+        return true;
+    }
+    let mut e = FormError::new(format!(
+        "`{word}(...)` is not {what}: write {what} or `Stored(\"name\")`"
+    ))
+    .at(at);
+    e.help = b.did_you_mean(&word, &["Stored"]);
+    b.error(e);
+    false
 }
 
 /// The check of a literal; stored values are checked by their writers' types.

@@ -7,9 +7,9 @@ use deft_framework::{Effort, Needs, Node, Status, TickContext};
 
 deft_framework::form! {
     /// Store the yaw about base z of the line from one stored point to another,
-    /// `atan2(Δy, Δx)`: two touches along an object's face give the face's direction
-    /// (§4.2.2's reorientation, measured by touch). Done at once; fails if the points
-    /// are not stored or coincide in x and y.
+    /// `atan2(Δy, Δx)`: two touches along an object's face give the face's direction,
+    /// the object orientation a reorientation (§4.2.2) turns by. Done at once; fails if
+    /// the points are not stored or coincide in x and y.
     LineYawForm as "LineYaw" {
         /// The stored point the line starts at.
         #[check(non_empty)]

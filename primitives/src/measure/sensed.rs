@@ -67,7 +67,9 @@ deft_framework::form! {
     /// Measure one quantity on the first tick its sensor has a sample, store it under
     /// `into`, and be done (it commands nothing). Started again, it measures again.
     MeasureForm as "Measure" {
-        /// What to measure.
+        /// What to measure: `ToolYaw` (an angle, rad), `ToolPosition` (a point, m, base
+        /// frame), `ToolPose` (a pose), `Opening` (the jaw opening, m) or `GraspForce`
+        /// (the average finger force, N).
         what: Measurand,
         /// The name to store it under, for `Stored("name")` in later nodes.
         #[check(non_empty)]

@@ -1,7 +1,8 @@
 //! `MoveTo`: servo the tool origin to a point in the base frame.
 
 use deft_framework::form::check::{non_negative, positive, positive_if_set};
-use deft_framework::form::{Builder, NodeForm, Vocabulary};
+use deft_framework::form::{Builder, NodeForm, Seg, Vocabulary};
+use deft_framework::store::{Point, PointForm};
 use deft_framework::{Axis, AxisSet, Effort, Needs, Node, SensorKind, Status, TickContext};
 use nalgebra::Vector3;
 
@@ -10,8 +11,9 @@ deft_framework::form! {
     /// `speed` if given), on vx vy vz. Done while within `tolerance`; keeps holding the
     /// point after.
     MoveToForm as "MoveTo" {
-        /// Goal for the tool origin, base frame, m.
-        target: (f64, f64, f64),
+        /// Goal for the tool origin, base frame, m; or `Stored("name")`, a point another
+        /// node stored (read when this node starts, plus an optional `offset`).
+        target: PointForm,
         /// Proportional gain, 1/s.
         #[check(non_negative)]
         gain: f64 = 1.0,
@@ -37,21 +39,31 @@ deft_framework::form! {
 /// `planar` servoes only base x and y, for a planar stage (needs only `vx vy`). It is
 /// meant for a tool whose z axis is parallel to base z (a stage, a hand in a plane, a
 /// gripper pointing down), where base x and y map onto the tool's `vx vy`.
+///
+/// A stored target is read when the node starts; with nothing stored it fails rather
+/// than move to a made-up point.
 #[derive(Clone, Debug)]
 pub struct MoveTo {
     form: MoveToForm,
+    target: Point,
+    target_known: bool,
 }
 
 impl MoveTo {
-    /// The node that runs `form`.
-    pub fn new(form: MoveToForm) -> Self {
-        MoveTo { form }
+    /// The node that runs `form`, going to `target` (the form's `target` built).
+    pub fn new(form: MoveToForm, target: Point) -> Self {
+        MoveTo {
+            form,
+            target_known: matches!(target, Point::Literal(_)),
+            target,
+        }
     }
 }
 
 impl<V: Vocabulary> NodeForm<V> for MoveToForm {
-    fn build(&self, _: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {
-        Some(Box::new(MoveTo::new(self.clone())))
+    fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {
+        let target = self.target.build(b, &[Seg::Field("target")])?;
+        Some(Box::new(MoveTo::new(self.clone(), target)))
     }
 }
 
@@ -69,12 +81,19 @@ impl Node for MoveTo {
         Needs::new(axes, &[SensorKind::ToolPose])
     }
 
+    fn start(&mut self, _: &TickContext) {
+        self.target_known = self.target.start();
+    }
+
     fn tick(&mut self, ctx: &TickContext, effort: &mut Effort) -> Status {
+        if !self.target_known {
+            return Status::Failed;
+        }
         let Some(tool) = super::tool(ctx.percepts) else {
             return Status::Running;
         };
         let f = &self.form;
-        let mut error = super::vec3(f.target) - tool.pose_in_base.translation.vector;
+        let mut error = self.target.get() - tool.pose_in_base.translation.vector;
         if f.planar {
             error.z = 0.0;
         }
@@ -98,10 +117,18 @@ mod tests {
     use crate::form_testing::{assert_builds, col, read, read_error};
     use deft_framework::Harness;
 
+    /// The node of a form whose target is a literal.
+    fn literal(form: MoveToForm) -> MoveTo {
+        let PointForm::Literal(p) = form.target else {
+            panic!("a literal target")
+        };
+        MoveTo::new(form, Point::Literal(super::super::vec3(p)))
+    }
+
     #[test]
     fn commands_the_base_frame_error_through_the_tool_rotation() {
-        let node = MoveTo::new(MoveToForm {
-            target: (0.1, 0.0, 0.0),
+        let node = literal(MoveToForm {
+            target: PointForm::Literal((0.1, 0.0, 0.0)),
             gain: 2.0,
             tolerance: 0.001,
             speed: None,
@@ -120,8 +147,8 @@ mod tests {
 
     #[test]
     fn the_speed_cap_keeps_the_direction() {
-        let node = MoveTo::new(MoveToForm {
-            target: (0.3, 0.4, 0.0),
+        let node = literal(MoveToForm {
+            target: PointForm::Literal((0.3, 0.4, 0.0)),
             gain: 10.0,
             tolerance: 0.001,
             speed: Some(0.04),
@@ -142,8 +169,8 @@ mod tests {
 
     #[test]
     fn planar_moves_only_in_x_and_y() {
-        let node = MoveTo::new(MoveToForm {
-            target: (0.01, 0.0, 0.5),
+        let node = literal(MoveToForm {
+            target: PointForm::Literal((0.01, 0.0, 0.5)),
             gain: 1.0,
             tolerance: 0.001,
             speed: None,
@@ -164,8 +191,8 @@ mod tests {
 
     #[test]
     fn done_within_tolerance_and_idle_without_pose() {
-        let node = MoveTo::new(MoveToForm {
-            target: (0.1, 0.2, 0.3),
+        let node = literal(MoveToForm {
+            target: PointForm::Literal((0.1, 0.2, 0.3)),
             gain: 1.0,
             tolerance: 0.001,
             speed: None,
@@ -182,7 +209,7 @@ mod tests {
     fn the_form_fills_its_defaults_and_builds_the_node() {
         let form: MoveToForm = read("MoveTo(target: (0.1, 0.2, 0.0))").unwrap();
         let expected = MoveToForm {
-            target: (0.1, 0.2, 0.0),
+            target: PointForm::Literal((0.1, 0.2, 0.0)),
             gain: 1.0,
             tolerance: 0.001,
             speed: None,
@@ -196,8 +223,35 @@ mod tests {
             super::super::percepts_at(Vector3::zeros(), 0.3),
             super::super::percepts_at(Vector3::new(0.1, 0.1995, 0.0), 0.0),
         ];
-        assert_builds(&form, MoveTo::new(expected), &script);
-        assert_builds(&capped, MoveTo::new(capped.clone()), &script);
+        assert_builds(&form, literal(expected), &script);
+        assert_builds(&capped, literal(capped.clone()), &script);
+    }
+
+    #[test]
+    fn a_stored_target_is_read_as_the_node_starts_plus_its_offset() {
+        use crate::form_testing::TestBuilder;
+        use deft_framework::store::{SlotId, StoredValue};
+        let form: MoveToForm =
+            read("MoveTo(target: Stored(name: \"touch\", offset: (0.0, 0.0, 0.01)))").unwrap();
+        let mut b = TestBuilder {
+            word: "Stored".into(),
+            ..TestBuilder::default()
+        };
+        let node = NodeForm::build(&form, &mut b).expect("a node");
+        let store = b.flow.store().clone();
+        store.set(SlotId(0), StoredValue::Point(Vector3::new(0.1, 0.0, 0.0)));
+        let mut h = Harness::new(node, 10_000_000);
+        let s = h
+            .tick(&super::super::percepts_at(Vector3::zeros(), 0.0))
+            .effort
+            .solve();
+        // Gain 1: the velocity is the error to (0.1, 0, 0.01).
+        approx::assert_abs_diff_eq!(s[Axis::Vx.index()], 0.1, epsilon = 1e-12);
+        approx::assert_abs_diff_eq!(s[Axis::Vz.index()].abs(), 0.01, epsilon = 1e-12);
+        store.clear();
+        let mut h = Harness::new(NodeForm::build(&form, &mut b).unwrap(), 10_000_000);
+        let step = h.tick(&super::super::percepts_at(Vector3::zeros(), 0.0));
+        assert_eq!(step.status, Status::Failed);
     }
 
     #[test]
