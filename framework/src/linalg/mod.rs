@@ -27,11 +27,18 @@ pub const MAX_TASK_ROWS: usize = 12;
 /// least squares: the inverse gain ramps linearly to zero instead of growing as 1/σ).
 pub const DAMPING_THRESHOLD: f64 = 1e-3;
 
-/// Absolute floor of the damping threshold, so an all-tiny Jacobian is still damped.
+/// Absolute floor of the damping threshold, so an all-tiny Jacobian is still damped
+/// (its command stays bounded by `‖ẋ‖ / DAMPING_FLOOR`). The one threshold that is not
+/// relative: a task whose rows are all shorter than `DAMPING_FLOOR / DAMPING_THRESHOLD`
+/// (1e-6) is damped more than the same task written at a larger scale.
 pub const DAMPING_FLOOR: f64 = 1e-9;
 
 /// Below this fraction of the largest singular value a direction counts as outside the
 /// row space: it is neither commanded nor removed from lower priorities' null space.
+/// The same fraction of a row's length decides whether what is left of it after
+/// projection off the constrained space is a new direction
+/// ([`NullSpace::constrain`]). Both are relative, so scaling a task's rows and
+/// velocities by any factor leaves what it commands and constrains unchanged.
 pub const RANK_TOLERANCE: f64 = 1e-12;
 
 #[cfg(test)]

@@ -73,13 +73,23 @@ impl RowSvd {
         &self.sigma[..self.k]
     }
 
-    fn largest(&self) -> f64 {
+    /// The largest singular value, `σ_max` (0 for an empty or all-zero matrix).
+    pub fn largest(&self) -> f64 {
         self.singular_values().iter().copied().fold(0.0, f64::max)
     }
 
-    /// The right singular vectors spanning the row space (σ above the rank tolerance).
+    /// The right singular vectors spanning the row space (σ above the rank tolerance
+    /// relative to `σ_max`).
     pub fn row_space(&self) -> impl Iterator<Item = &AxisVector> {
-        let tol = (RANK_TOLERANCE * self.largest()).max(f64::MIN_POSITIVE);
+        self.row_space_at(self.largest())
+    }
+
+    /// The right singular vectors whose σ exceeds `RANK_TOLERANCE · scale`: the row space
+    /// as a matrix of magnitude `scale` sees it. A task solved in a higher level's null
+    /// space passes its own rows' scale, so that a direction the projection made short,
+    /// but that the task's rows still move along, stays in the row space.
+    pub fn row_space_at(&self, scale: f64) -> impl Iterator<Item = &AxisVector> {
+        let tol = (RANK_TOLERANCE * scale).max(f64::MIN_POSITIVE);
         (0..self.k)
             .filter(move |&i| self.sigma[i] > tol)
             .map(move |i| &self.v[i])
@@ -89,13 +99,22 @@ impl RowSvd {
     /// threshold `ε = max(DAMPING_THRESHOLD·σ_max, DAMPING_FLOOR)` and `σ/ε²` below it,
     /// which is continuous, bounded by `1/ε`, and zero at an exactly singular direction.
     /// Away from singularities this is the exact pseudo-inverse, so a task that is well
-    /// conditioned is met exactly.
+    /// conditioned is met exactly. Directions outside [`RowSvd::row_space`] get no
+    /// command, so the solution lies in the row space the null space is built from.
     pub fn damped_solve(&self, x: &[f64]) -> AxisVector {
-        let eps = (DAMPING_THRESHOLD * self.largest()).max(DAMPING_FLOOR);
+        self.damped_solve_at(x, self.largest())
+    }
+
+    /// [`RowSvd::damped_solve`] with both thresholds relative to `scale` instead of
+    /// `σ_max` (`ε = max(DAMPING_THRESHOLD·scale, DAMPING_FLOOR)`, and no command
+    /// outside [`RowSvd::row_space_at`]`(scale)`).
+    pub fn damped_solve_at(&self, x: &[f64], scale: f64) -> AxisVector {
+        let eps = (DAMPING_THRESHOLD * scale).max(DAMPING_FLOOR);
+        let tol = (RANK_TOLERANCE * scale).max(f64::MIN_POSITIVE);
         let mut s = AxisVector::zeros();
         for i in 0..self.k {
             let sigma = self.sigma[i];
-            if sigma == 0.0 {
+            if sigma <= tol {
                 continue;
             }
             let gain = if sigma >= eps {
