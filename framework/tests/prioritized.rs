@@ -4,6 +4,7 @@
 
 mod common;
 
+use common::reference::{self, CheckedSvd};
 use common::{MS, Probe, TestRng};
 use deft_framework::linalg::DAMPING_THRESHOLD;
 use deft_framework::{Axis, AxisVector, Harness, Node, Percepts, Prioritized};
@@ -50,10 +51,10 @@ fn dmatrix(j: &[AxisVector]) -> DMatrix<f64> {
     DMatrix::from_fn(j.len(), 7, |r, c| j[r][c])
 }
 
-/// σ_min / σ_max of a Jacobian (nalgebra's SVD, independent of the framework's).
+/// σ_min / σ_max of a Jacobian (the reference's checked SVD, independent of the
+/// framework's).
 fn inverse_condition(j: &[AxisVector]) -> f64 {
-    let sv = dmatrix(j).singular_values();
-    sv.min() / sv.max()
+    reference::inverse_condition(&dmatrix(j)).expect("the reference SVD checks")
 }
 
 /// A random Jacobian of `k` rows whose condition number is below 50, so that damping
@@ -68,7 +69,7 @@ fn well_conditioned(rng: &mut TestRng, k: usize) -> Vec<AxisVector> {
 }
 
 fn pinv(j: &[AxisVector]) -> DMatrix<f64> {
-    dmatrix(j).pseudo_inverse(1e-12).unwrap()
+    reference::pinv(&dmatrix(j)).expect("the reference SVD checks")
 }
 
 fn to_axis(v: &DVector<f64>) -> AxisVector {
@@ -341,7 +342,9 @@ fn singular_first_level_gives_finite_bounded_commands_and_keeps_its_null_space()
             let s12 = command(prioritized(&[(&case.j1, &case.x1), (&j2, &x2)]));
             let dv = s12 - s1;
 
-            let sigma_max = dmatrix(&case.j1).singular_values().max();
+            let sigma_max = CheckedSvd::of(&dmatrix(&case.j1))
+                .unwrap_or_else(|| panic!("{ctx}: the reference SVD does not check"))
+                .largest();
             let x1_norm = case.x1.iter().map(|v| v * v).sum::<f64>().sqrt();
             if sigma_max > 0.0 {
                 let bound = x1_norm / (DAMPING_THRESHOLD * sigma_max);

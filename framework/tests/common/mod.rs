@@ -3,6 +3,8 @@
 //! plant. Each test crate uses a different subset.
 #![allow(dead_code)]
 
+pub mod reference;
+
 use std::sync::{Arc, Mutex};
 
 use deft_framework::{
