@@ -5,10 +5,13 @@
 //! * `tree20/bonsai`: the same shape in bonsai-bt (`WhenAll` of 4 `WhenAll` of 5
 //!   `Action`s that stay `Running`), with the same per-leaf work.
 //! * `prioritized3/deft`: a 3-level `Prioritized` stack over the 7-axis command space
-//!   (3-row dense, 2-row dense, 7-row dense "posture"), children ticks plus the combine.
+//!   (3-row dense, 2-row dense, 7-row dense "posture"), children ticks plus the combine,
+//!   by the default law (`Projected`, eq 4.7); `prioritized3/exact`: the same tick by
+//!   `PriorityLaw::Exact` (target ≤ 3 µs, against ≤ 2 µs for `Projected`).
 //! * `effort/solve`: `Effort::solve` on a 4-row dense effort.
-//! * `prioritized3/combine`: the same stack's combine alone (`combine_prioritized` on
-//!   the three levels' efforts, without the children's ticks).
+//! * `prioritized3/combine` and `prioritized3/combine_exact`: the same stack's combine
+//!   alone (`combine_prioritized` on the three levels' efforts, without the children's
+//!   ticks), by each law.
 //! * `linalg/*`: not a tick; each level of `prioritized3` solved on its own, by the QR
 //!   fast path (`TaskSolve`) and by the SVD fallback (`RowSvd`).
 //!
@@ -24,7 +27,7 @@ use deft_framework::combinators::combine_prioritized;
 use deft_framework::linalg::{RowSvd, TaskSolve};
 use deft_framework::{
     Axis, AxisSet, AxisVector, Effort, N_AXES, Needs, Node, Orthogonal, Percepts, Prioritized,
-    SensorKind, Status, TickContext, TickLog,
+    PriorityLaw, SensorKind, Status, TickContext, TickLog,
 };
 
 /// Leaves per group and groups in the 20-leaf tree.
@@ -269,25 +272,30 @@ fn prioritized3(c: &mut Criterion) {
         percepts: &percepts,
         log: &log,
     };
-    let children = prioritized3_levels()
-        .into_iter()
-        .map(|rows| Box::new(RowsNode { rows }) as Box<dyn Node>)
-        .collect();
-    let mut node = Prioritized::new(children);
-    let mut effort = Effort::new();
-    node.start(&ctx);
-    assert_eq!(node.tick(&ctx, &mut effort), Status::Running);
-    assert_eq!(effort.len(), N_AXES);
-    assert!(effort.task_velocity().iter().all(|v| v.is_finite()));
-    group.bench_function("deft", |b| {
-        b.iter(|| {
-            effort.clear();
-            let status = node.tick(black_box(&ctx), &mut effort);
-            black_box(&effort);
-            status
-        })
-    });
-    node.halt(&ctx);
+    for (name, law) in [
+        ("deft", PriorityLaw::Projected),
+        ("exact", PriorityLaw::Exact),
+    ] {
+        let children = prioritized3_levels()
+            .into_iter()
+            .map(|rows| Box::new(RowsNode { rows }) as Box<dyn Node>)
+            .collect();
+        let mut node = Prioritized::with_law(law, children);
+        let mut effort = Effort::new();
+        node.start(&ctx);
+        assert_eq!(node.tick(&ctx, &mut effort), Status::Running);
+        assert_eq!(effort.len(), N_AXES);
+        assert!(effort.task_velocity().iter().all(|v| v.is_finite()));
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                effort.clear();
+                let status = node.tick(black_box(&ctx), &mut effort);
+                black_box(&effort);
+                status
+            })
+        });
+        node.halt(&ctx);
+    }
     let levels: Vec<Effort> = prioritized3_levels()
         .iter()
         .map(|rows| {
@@ -297,7 +305,10 @@ fn prioritized3(c: &mut Criterion) {
         })
         .collect();
     group.bench_function("combine", |b| {
-        b.iter(|| combine_prioritized(black_box(&levels)))
+        b.iter(|| combine_prioritized(black_box(&levels), PriorityLaw::Projected))
+    });
+    group.bench_function("combine_exact", |b| {
+        b.iter(|| combine_prioritized(black_box(&levels), PriorityLaw::Exact))
     });
     group.finish();
 }

@@ -37,7 +37,7 @@ pub mod trace;
 pub use axes::{Axis, AxisSet, N_AXES};
 pub use combinators::{
     Fallback, FallbackForm, Orthogonal, OrthogonalForm, OverlapError, Prioritized, PrioritizedForm,
-    Retry, RetryForm, Serial, SerialForm, Timeout, TimeoutForm,
+    PriorityLaw, Retry, RetryForm, Serial, SerialForm, Timeout, TimeoutForm,
 };
 pub use command::{
     AxisVector, Command, ControlMode, GraspModel, ModeKind, ModeSet, ObjectStiffness,

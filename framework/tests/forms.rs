@@ -11,7 +11,7 @@ use deft_framework::form::{
 use deft_framework::{
     AfterForm, Axis, AxisSet, Detector, DoneForm, EventKind, FailedForm, FallbackForm,
     ForceAboveForm, ForceSourceForm, ModeSet, Node, OrthogonalForm, PhasesForm, PlantSpec,
-    PrioritizedForm, RetryForm, SensorKind, SensorSpec, SerialForm, TimeoutForm,
+    PrioritizedForm, PriorityLaw, RetryForm, SensorKind, SensorSpec, SerialForm, TimeoutForm,
 };
 use serde::Deserialize;
 
@@ -218,6 +218,67 @@ fn combinators_build_their_children_and_report_every_error() {
             &[Index(0), Index(2), Field("node")][..]
         ]
     );
+}
+
+#[test]
+fn prioritized_is_written_as_a_list_or_with_its_law() {
+    let TestNode::Prioritized(f) = parse("Prioritized([On([0]), On([1])])") else {
+        panic!()
+    };
+    assert_eq!(
+        (f.form, f.levels.len(), f.named),
+        (PriorityLaw::Projected, 2, false)
+    );
+    let TestNode::Prioritized(f) = parse("Prioritized(form: Exact, levels: [On([0]), On([1])])")
+    else {
+        panic!()
+    };
+    assert_eq!(
+        (f.form, f.levels.len(), f.named),
+        (PriorityLaw::Exact, 2, true)
+    );
+    let TestNode::Prioritized(f) = parse("Prioritized(levels: [On([0])], form: Projected)") else {
+        panic!()
+    };
+    assert_eq!((f.form, f.levels.len()), (PriorityLaw::Projected, 1));
+    let TestNode::Prioritized(f) = parse("Prioritized(levels: [On([0])])") else {
+        panic!()
+    };
+    assert_eq!(f.form, PriorityLaw::Projected);
+
+    // Errors are where they are written.
+    let (msg, at) = parse_error::<TestNode>("Prioritized(form: Exakt, levels: [On([0])])");
+    assert!(msg.contains("Exakt") && msg.contains("Exact"), "{msg}");
+    assert_eq!(at, (1, 19));
+    let (msg, at) = parse_error::<TestNode>("Prioritized(form: Exact,\n  level: [On([0])])");
+    assert!(msg.contains("level") && msg.contains("levels"), "{msg}");
+    assert_eq!(at.0, 2);
+    let (msg, _) = parse_error::<TestNode>("Prioritized(form: Exact)");
+    assert!(msg.contains("levels"), "{msg}");
+    let (msg, _) = parse_error::<TestNode>("Prioritized(form: Exact, form: Exact, levels: [])");
+    assert!(msg.contains("form"), "{msg}");
+
+    // A level's build error is placed inside `levels` in the named shape.
+    let (node, errors) = build("Serial([Prioritized(form: Exact, levels: [On([0]), Bad])])");
+    assert!(node.is_none());
+    let places: Vec<&[Seg]> = errors.iter().map(|e| e.at.as_slice()).collect();
+    assert_eq!(
+        places,
+        [&[Index(0), Index(0), Field("levels"), Index(1)][..]]
+    );
+    let (node, errors) = build("Serial([Prioritized([On([0]), Bad])])");
+    assert!(node.is_none());
+    let places: Vec<&[Seg]> = errors.iter().map(|e| e.at.as_slice()).collect();
+    assert_eq!(places, [&[Index(0), Index(0), Index(0), Index(1)][..]]);
+    let (node, errors) = build("Prioritized(form: Exact, levels: [On([0]), On([1])])");
+    assert!(errors.is_empty(), "{errors:?}");
+    assert_eq!(node.expect("built").name(), "Prioritized");
+
+    // Both fields are documented.
+    let doc = <PrioritizedForm<TestNode> as Documented>::DOC;
+    let fields: Vec<_> = doc.fields.iter().map(|f| f.name).collect();
+    assert_eq!(fields, ["form", "levels"]);
+    assert_eq!((doc.fields[0].syntax)(), "Projected | Exact");
 }
 
 #[test]

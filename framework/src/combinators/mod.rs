@@ -12,7 +12,7 @@ mod timeout;
 
 pub use fallback::{Fallback, FallbackForm};
 pub use orthogonal::{Orthogonal, OrthogonalForm, OverlapError};
-pub use prioritized::{Prioritized, PrioritizedForm, combine_prioritized};
+pub use prioritized::{Prioritized, PrioritizedForm, PriorityLaw, combine_prioritized};
 pub use retry::{Retry, RetryForm};
 pub use serial::{Serial, SerialForm};
 pub use timeout::{Timeout, TimeoutForm};
@@ -30,6 +30,17 @@ fn build_children<V: Vocabulary>(
     children: &[V::Node],
     b: &mut dyn Builder<V>,
 ) -> Option<Vec<Box<dyn Node>>> {
+    build_children_at(name, Seg::Index(0), children, b)
+}
+
+/// [`build_children`] for a list written at `list` of the form's value (`levels` of
+/// `Prioritized(form: Exact, levels: [...])`): child `i` is at `[list, i]`.
+fn build_children_at<V: Vocabulary>(
+    name: &str,
+    list: Seg,
+    children: &[V::Node],
+    b: &mut dyn Builder<V>,
+) -> Option<Vec<Box<dyn Node>>> {
     if children.is_empty() {
         b.error(
             FormError::new(format!("`{name}` needs at least one child")).with_help(format!(
@@ -42,7 +53,7 @@ fn build_children<V: Vocabulary>(
     let built: Vec<Option<Box<dyn Node>>> = children
         .iter()
         .enumerate()
-        .map(|(i, child)| b.node(&[Seg::Index(0), Seg::Index(i)], child))
+        .map(|(i, child)| b.node(&[list, Seg::Index(i)], child))
         .collect();
     built.into_iter().collect()
 }

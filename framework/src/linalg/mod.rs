@@ -10,6 +10,7 @@
 //! costs O(k²) dot products per sweep, far less than a full 7×7 bidiagonalisation, and
 //! the QR path is cheaper still (a 7-row task: ~0.8 µs instead of ~5 µs).
 
+mod in_null_space;
 mod null_space;
 mod row_svd;
 mod task_solve;

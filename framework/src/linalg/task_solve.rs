@@ -25,20 +25,49 @@ impl TaskSolve {
     /// damped solution is exactly `Q L⁻¹ ẋ`. Otherwise the task is rank-deficient or
     /// near-singular, and [`RowSvd`] decides with damping.
     pub fn of(rows: &[AxisVector], x: &[f64]) -> TaskSolve {
-        Self::well_conditioned(rows, x).unwrap_or_else(|| {
+        Self::solve(rows, x, None)
+    }
+
+    /// [`TaskSolve::of`] with the damping threshold and the rank tolerance relative to
+    /// `scale` (a magnitude of the task's rows, at least their largest singular value)
+    /// instead of the rows' own `σ_max`. For rows that are a task's rows projected into a
+    /// higher level's null space, with `scale` the unprojected rows' norm: a direction the
+    /// projection shortened is damped as the near-singularity it is, and still counts as
+    /// constrained while the task's rows move along it.
+    pub fn of_at_scale(rows: &[AxisVector], x: &[f64], scale: f64) -> TaskSolve {
+        Self::solve(rows, x, Some(scale))
+    }
+
+    fn solve(rows: &[AxisVector], x: &[f64], scale: Option<f64>) -> TaskSolve {
+        Self::well_conditioned(rows, x, scale).unwrap_or_else(|| {
             let svd = RowSvd::of(rows);
+            let scale = scale.unwrap_or_else(|| svd.largest());
             let mut basis = [AxisVector::zeros(); N_AXES];
             let mut rank = 0;
-            for v in svd.row_space().take(N_AXES) {
+            for v in svd.row_space_at(scale).take(N_AXES) {
                 basis[rank] = *v;
                 rank += 1;
             }
             TaskSolve {
-                solution: svd.damped_solve(x),
+                solution: svd.damped_solve_at(x, scale),
                 basis,
                 rank,
             }
         })
+    }
+
+    /// A solution and the orthonormal basis of the directions it constrains, as built
+    /// by a solver other than [`TaskSolve::of`] (`basis[..rank]` orthonormal).
+    pub(super) fn from_parts(
+        solution: AxisVector,
+        basis: [AxisVector; N_AXES],
+        rank: usize,
+    ) -> Self {
+        TaskSolve {
+            solution,
+            basis,
+            rank,
+        }
     }
 
     /// An orthonormal basis of the directions the task constrains.
@@ -46,7 +75,11 @@ impl TaskSolve {
         &self.basis[..self.rank]
     }
 
-    pub(super) fn well_conditioned(rows: &[AxisVector], x: &[f64]) -> Option<TaskSolve> {
+    pub(super) fn well_conditioned(
+        rows: &[AxisVector],
+        x: &[f64],
+        scale: Option<f64>,
+    ) -> Option<TaskSolve> {
         let k = rows.len();
         if k > N_AXES {
             return None;
@@ -88,7 +121,7 @@ impl TaskSolve {
                 inverse2 += z[i] * z[i];
             }
         }
-        let eps = (DAMPING_THRESHOLD * frobenius2.sqrt()).max(DAMPING_FLOOR);
+        let eps = (DAMPING_THRESHOLD * scale.unwrap_or(frobenius2.sqrt())).max(DAMPING_FLOOR);
         if inverse2 * eps * eps > 1.0 {
             return None;
         }

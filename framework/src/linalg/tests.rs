@@ -39,17 +39,17 @@ fn singular_values_match_nalgebra() {
 
 #[test]
 fn well_conditioned_solve_is_the_pseudo_inverse() {
+    // The minimum-norm solution of a full-row-rank system, s = Jᵀ (J Jᵀ)⁻¹ x, by
+    // Cholesky of the (well-conditioned) Gram matrix: a route independent of any SVD.
     let m = generic(2);
-    let x = [0.3, -0.2, 0.1];
-    let ours = RowSvd::of(&rows_of(&m)).damped_solve(&x);
-    let pinv = m.pseudo_inverse(1e-12).unwrap();
-    let theirs = pinv * nalgebra::Vector3::from_column_slice(&x);
+    let x = nalgebra::Vector3::new(0.3, -0.2, 0.1);
+    let ours = RowSvd::of(&rows_of(&m)).damped_solve(x.as_slice());
+    let gram = (m * m.transpose())
+        .cholesky()
+        .expect("generic rows are independent");
+    let theirs = m.transpose() * gram.solve(&x);
     approx::assert_relative_eq!(ours, theirs, epsilon = 1e-10);
-    approx::assert_relative_eq!(
-        m * ours,
-        nalgebra::Vector3::from_column_slice(&x),
-        epsilon = 1e-10
-    );
+    approx::assert_relative_eq!(m * ours, x, epsilon = 1e-10);
 }
 
 #[test]
@@ -73,8 +73,8 @@ fn fast_path_and_svd_agree_and_singular_tasks_fall_back() {
         let m = generic(seed);
         let rows = rows_of(&m);
         let x = [0.3, -0.2, 0.1];
-        let fast =
-            TaskSolve::well_conditioned(&rows, &x).expect("a generic 3×7 is well conditioned");
+        let fast = TaskSolve::well_conditioned(&rows, &x, None)
+            .expect("a generic 3×7 is well conditioned");
         let svd = RowSvd::of(&rows).damped_solve(&x);
         approx::assert_relative_eq!(fast.solution, svd, epsilon = 1e-12);
         assert_eq!(fast.row_space().len(), 3);
@@ -84,7 +84,7 @@ fn fast_path_and_svd_agree_and_singular_tasks_fall_back() {
     let mut near = r;
     near[1] = 1e-7;
     for rows in [vec![r, r], vec![r, near], vec![AxisVector::zeros()]] {
-        assert!(TaskSolve::well_conditioned(&rows, &[1.0, -1.0]).is_none());
+        assert!(TaskSolve::well_conditioned(&rows, &[1.0, -1.0], None).is_none());
         let s = TaskSolve::of(&rows, &[1.0, -1.0]);
         assert!(s.solution.iter().all(|v| v.is_finite()));
         assert!(s.row_space().len() <= 2);
