@@ -3,7 +3,9 @@
 //! basis of its row space. A Gram–Schmidt (QR) fast path serves the common case, a
 //! well-conditioned task, exactly; anything rank-deficient or ill-conditioned falls back
 //! to a singular value decomposition by one-sided (Hestenes) Jacobi rotations of the
-//! rows ([`RowSvd`]) with singular-value damping.
+//! rows ([`RowSvd`]) with singular-value damping. [`TaskSolve::in_null_space`] solves a
+//! task inside the null space of higher priorities ([`NullSpace`]), the step of the
+//! task-priority recursion, with its thresholds relative to the task's own rows.
 //!
 //! Why not nalgebra's SVD: task Jacobians are short and wide (1–4 rows typically) and
 //! must be decomposed every tick without allocating; rotating the rows of a k×7 matrix

@@ -16,7 +16,9 @@ use crate::node::{Node, Status, TickContext};
 /// How a [`Prioritized`] combines its levels. Both are strict (no level can disturb
 /// anything a level above it constrains), bounded near singularities (every inverse is
 /// damped), allocation-free, and agree whenever each level's rows are orthogonal to,
-/// or contained in, the rows above it (axis rows: every shipped scenario).
+/// or contained in, the rows above it (axis rows: every shipped scenario), except
+/// inside the damping band of a near-singular level of several rows (`Projected` damps
+/// relative to its `σ_max`, `Exact` relative to its `‖Jₖ‖_F`).
 ///
 /// They differ when a lower level's rows lean on a higher level's. Take
 /// `J₁ = vx, ẋ₁ = 1` over `J₂ = vx + vy, ẋ₂ = 0`, both met by `s = vx − vy`:
