@@ -256,6 +256,23 @@ pub fn files() -> Vec<ItemDoc> {
         ScenarioSpec::DOC,
         deft_framework::PhaseForm::<NodeSpec, EventSpec>::DOC,
         ThesisRowSpec::DOC,
+        crate::spec::NodeTestSpec::DOC,
+        crate::spec::SamplingSpec::DOC,
+        crate::spec::WindowSpec::DOC,
+    ]
+}
+
+/// How a node test's signals are written.
+pub fn node_test_signals() -> Vec<ItemDoc> {
+    vec![
+        ItemDoc::positional("Constant", "Constant(x)", "The same value throughout."),
+        crate::spec::StepSpec::DOC,
+        crate::spec::RampSpec::DOC,
+        ItemDoc::positional(
+            "Points",
+            "Points([(t, x), ...])",
+            "Piecewise linear through (time, value) points, held before the first and after the last.",
+        ),
     ]
 }
 
@@ -264,7 +281,7 @@ pub fn sections() -> Vec<Section> {
     vec![
         Section {
             title: "Files",
-            intro: "A task file holds one Task(...); a scenario file one Scenario(...).",
+            intro: "A task file holds one Task(...); a scenario file one Scenario(...); a node-test file (`*.test.ron`) one NodeTest(...).",
             items: files(),
         },
         Section {
@@ -316,6 +333,21 @@ pub fn sections() -> Vec<Section> {
             title: "Signals",
             intro: "The recorded signals metrics read (finger 0).",
             items: channels(),
+        },
+        Section {
+            title: "Node-test channels",
+            intro: "A node test's `percepts: [...]`: each scripted channel (a channel not listed is absent).",
+            items: crate::spec::ChannelSpec::docs(),
+        },
+        Section {
+            title: "Node-test signals",
+            intro: "A channel's value over time.",
+            items: node_test_signals(),
+        },
+        Section {
+            title: "Node-test expectations",
+            intro: "A node test's `expect: [...]`; each names the file, line and column when it fails.",
+            items: crate::spec::NodeExpectation::docs(),
         },
         Section {
             title: "Event kinds, localisation methods, statistics",

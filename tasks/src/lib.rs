@@ -15,6 +15,7 @@ pub mod evaluate;
 pub mod format;
 pub mod load;
 pub mod measure;
+pub mod node_test;
 pub mod parallel;
 pub mod registry;
 pub mod scenario;

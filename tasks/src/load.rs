@@ -87,6 +87,8 @@ pub enum FileKind {
     Task,
     /// `Scenario(...)`.
     Scenario,
+    /// `NodeTest(...)`: a unit test of one node or event.
+    NodeTest,
 }
 
 /// Tells a task file from a scenario file by the first identifier of the text.
@@ -111,6 +113,7 @@ pub fn sniff(file: &SourceFile) -> Result<FileKind, Diagnostic> {
     match word.as_str() {
         "Task" => Ok(FileKind::Task),
         "Scenario" => Ok(FileKind::Scenario),
+        "NodeTest" => Ok(FileKind::NodeTest),
         _ => {
             let offset = file.text.len() - rest.len();
             let found = if word.is_empty() {
@@ -121,9 +124,11 @@ pub fn sniff(file: &SourceFile) -> Result<FileKind, Diagnostic> {
             let mut d = Diagnostic::at_offset(
                 file,
                 offset,
-                format!("expected `Task(...)` or `Scenario(...)`, found {found}"),
+                format!("expected `Task(...)`, `Scenario(...)` or `NodeTest(...)`, found {found}"),
             );
-            if let Some(help) = crate::source::did_you_mean(&word, &["Task", "Scenario"]) {
+            if let Some(help) =
+                crate::source::did_you_mean(&word, &["Task", "Scenario", "NodeTest"])
+            {
                 d = d.with_help(help);
             }
             Err(d)

@@ -299,7 +299,7 @@ fn files_that_are_not_deft_files() {
     assert_eq!(out.code, 2);
     assert!(
         out.stderr
-            .contains("expected `Task(...)` or `Scenario(...)`, found `Tsak`"),
+            .contains("expected `Task(...)`, `Scenario(...)` or `NodeTest(...)`, found `Tsak`"),
         "{}",
         out.stderr
     );

@@ -8,8 +8,8 @@ use crate::load::Diagnostics;
 use crate::parallel::map_in_order;
 use crate::scenario::load_scenario;
 
-/// Every `*.scenario.ron` under `paths` (a file is taken as it is), sorted, or the
-/// paths that do not exist.
+/// Every `*.scenario.ron` and `*.test.ron` under `paths` (a file is taken as it is),
+/// sorted, or the paths that do not exist.
 pub fn collect_scenarios(paths: &[PathBuf]) -> Result<Vec<PathBuf>, Vec<PathBuf>> {
     let mut found = Vec::new();
     let mut missing = Vec::new();
@@ -38,10 +38,21 @@ fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
         let path = entry.path();
         if path.is_dir() {
             walk(&path, out);
-        } else if path.to_string_lossy().ends_with(".scenario.ron") {
+        } else if is_runnable(&path) {
             out.push(path);
         }
     }
+}
+
+/// Whether `deft test` runs the file: a scenario or a node test.
+fn is_runnable(path: &Path) -> bool {
+    let name = path.to_string_lossy();
+    name.ends_with(".scenario.ron") || name.ends_with(".test.ron")
+}
+
+/// Whether the file is a node test (by its name).
+pub fn is_node_test(path: &Path) -> bool {
+    path.to_string_lossy().ends_with(".test.ron")
 }
 
 /// Loads and runs a scenario.

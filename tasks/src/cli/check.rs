@@ -69,6 +69,22 @@ pub fn check(path: &Path, plant_name: Option<&str>) -> Exit {
                 Exit::BadInput
             }
         },
+        FileKind::NodeTest => match crate::node_test::load_node_test(path) {
+            Ok(t) => {
+                outln!(
+                    "ok: node test `{}` in {}: {} channels, {} expectations",
+                    t.spec.name,
+                    path.display(),
+                    t.spec.percepts.len(),
+                    t.spec.expect.len()
+                );
+                Exit::Ok
+            }
+            Err(d) => {
+                errln!("{d}");
+                Exit::BadInput
+            }
+        },
         FileKind::Scenario => {
             if plant_name.is_some() {
                 errln!("note: --plant is for task files; a scenario names its own plant");

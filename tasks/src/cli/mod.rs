@@ -5,6 +5,7 @@ mod batch;
 mod output;
 mod check;
 mod list;
+mod node_test;
 mod reproduce;
 mod run;
 mod summary;

@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use super::Exit;
-use super::batch::{Progress, collect_scenarios, run_all};
+use super::batch::{Progress, collect_scenarios, is_node_test, run_all};
 use crate::evaluate::ThesisRow;
 use crate::sweep::{RowSpread, SeedRange, sweep};
 
@@ -131,6 +131,7 @@ pub fn reproduce(filter: Option<&str>, json: bool, seeds: Option<SeedRange>) -> 
         );
         return Exit::BadInput;
     };
+    let scenarios: Vec<_> = scenarios.into_iter().filter(|p| !is_node_test(p)).collect();
     match seeds {
         None => reproduce_once(&scenarios, filter, json),
         Some(seeds) => reproduce_over(&scenarios, filter, json, seeds),

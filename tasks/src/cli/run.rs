@@ -36,6 +36,13 @@ pub fn run(path: &Path, trace: Option<&Path>, json: bool, seed: Option<u64>) -> 
         Some((_, f)) => f,
         None => None,
     };
+    if path.to_string_lossy().ends_with(".test.ron") {
+        if matches!(format, Some(TraceFormat::JsonLines)) {
+            errln!("error: a node test's trace is CSV: name it *.csv");
+            return Exit::BadInput;
+        }
+        return run_node_test(path, trace);
+    }
     let mut scenario = match load_scenario(path) {
         Ok(s) => s,
         Err(d) => {
@@ -73,6 +80,44 @@ pub fn run(path: &Path, trace: Option<&Path>, json: bool, seed: Option<u64>) -> 
         }
     }
     if report.passed() {
+        Exit::Ok
+    } else {
+        Exit::Failed
+    }
+}
+
+/// Runs one node test, prints each expectation's result, and writes its tick-by-tick
+/// trace (CSV) if asked.
+fn run_node_test(path: &Path, trace: Option<&Path>) -> Exit {
+    let report = match super::node_test::load_and_evaluate(path) {
+        Ok(r) => r,
+        Err(d) => {
+            errln!("{d}");
+            return Exit::BadInput;
+        }
+    };
+    if let Some(t) = trace {
+        let written = File::create(t)
+            .and_then(|f| super::node_test::write_trace_csv(&report.records, BufWriter::new(f)));
+        if let Err(e) = written {
+            errln!("error: cannot write the trace to `{}`: {e}", t.display());
+            return Exit::BadInput;
+        }
+    }
+    outln!("node test  {} ({})", report.name, path.display());
+    outln!(
+        "result     {} of {} expectations held over {} ticks",
+        report.expectations - report.failures.len(),
+        report.expectations,
+        report.records.len()
+    );
+    for (at, f) in &report.failures {
+        outln!("FAIL       {}", super::node_test::failure_line(at, f));
+    }
+    if let Some(t) = trace {
+        outln!("trace      {} ({} rows)", t.display(), report.records.len());
+    }
+    if report.failures.is_empty() {
         Exit::Ok
     } else {
         Exit::Failed

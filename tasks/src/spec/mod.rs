@@ -4,6 +4,7 @@
 //! their own crates and listed in [`crate::registry`].
 
 mod expect;
+mod node_test;
 mod scenario;
 mod task;
 
@@ -11,6 +12,13 @@ pub use crate::registry::{EventKindName, EventSpec, NodeSpec, PlantChoice};
 pub use expect::{
     BandSpec, Expectation, FinalGraspForceSpec, LocalizationSpec, MetricBandSpec, MetricSpec,
     RestWindowSpec, SaturationSpec, SignalWindowSpec, SlipLeadSpec, StripPeakSpec, ThesisRowSpec,
+};
+pub use node_test::{
+    AxisName, ChannelSpec, CommandExpectation, CommandWithinExpectation, FingerForceChannel,
+    FiresExpectation, ModeExpectation, ModeName, NodeExpectation, NodeTestSpec, QuietExpectation,
+    RampSpec, SamplingSpec, SignalSpec, SpeedBelowExpectation, StatusExpectation, StatusName,
+    StepSpec, StoredExpectation, StripsChannel, TactileChannel, TipWrenchChannel, ToolChannel,
+    WindowSpec, WristChannel,
 };
 pub use scenario::{ScenarioSpec, TaskSource};
 pub use task::TaskSpec;

@@ -1,0 +1,201 @@
+//! Judging a node test's expectations against its ticks.
+
+use deft_framework::{ModeKind, Status, nanos_to_seconds};
+
+use super::{TickRecord, window};
+use crate::format::number;
+use crate::spec::{ModeName, NodeExpectation, StatusName};
+
+/// An expectation that did not hold: which, when, what was expected and what came.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Failure {
+    /// Index of the expectation in `expect`.
+    pub index: usize,
+    /// The first tick where it failed, s (`None`: the window holds no tick).
+    pub time_s: Option<f64>,
+    /// What was expected.
+    pub expected: String,
+    /// What happened.
+    pub actual: String,
+}
+
+fn status_name(s: Status) -> &'static str {
+    match s {
+        Status::Running => "Running",
+        Status::Done => "Done",
+        Status::Failed => "Failed",
+    }
+}
+
+/// The framework's status a test names.
+pub(super) fn wanted_status(s: StatusName) -> Status {
+    match s {
+        StatusName::Running => Status::Running,
+        StatusName::Done => Status::Done,
+        StatusName::Failed => Status::Failed,
+    }
+}
+
+fn wanted_mode(m: ModeName) -> ModeKind {
+    match m {
+        ModeName::Velocity => ModeKind::Velocity,
+        ModeName::ForceFloat => ModeKind::ForceFloat,
+        ModeName::ObjectStiffness => ModeKind::ObjectStiffness,
+    }
+}
+
+/// What the node stored by the end, by name.
+pub type Stored = [(String, Option<deft_framework::store::StoredValue>)];
+
+/// Every expectation that failed, in the order written.
+pub fn judge(expect: &[NodeExpectation], records: &[TickRecord], stored: &Stored) -> Vec<Failure> {
+    expect
+        .iter()
+        .enumerate()
+        .filter_map(|(index, e)| {
+            judge_one(e, records, stored).map(|(time_s, expected, actual)| Failure {
+                index,
+                time_s,
+                expected,
+                actual,
+            })
+        })
+        .collect()
+}
+
+/// `None` if `e` holds; else when, expected, actual.
+fn judge_one(
+    e: &NodeExpectation,
+    records: &[TickRecord],
+    stored: &Stored,
+) -> Option<(Option<f64>, String, String)> {
+    let t = |r: &TickRecord| Some(nanos_to_seconds(r.time_ns));
+    // Every tick of the window must pass `ok`; the first that does not is reported.
+    let every =
+        |ticks: &[TickRecord], expected: String, ok: &dyn Fn(&TickRecord) -> Result<(), String>| {
+            if ticks.is_empty() {
+                return Some((None, expected, "no tick in the window".to_owned()));
+            }
+            ticks
+                .iter()
+                .find_map(|r| ok(r).err().map(|actual| (t(r), expected.clone(), actual)))
+        };
+    match e {
+        NodeExpectation::Status(x) => {
+            let want = wanted_status(x.is);
+            every(
+                window(records, &x.when),
+                format!("status {}", status_name(want)),
+                &|r| {
+                    (r.status == want)
+                        .then_some(())
+                        .ok_or_else(|| format!("status {}", status_name(r.status)))
+                },
+            )
+        }
+        NodeExpectation::Command(x) => {
+            let axis = x.axis.axis();
+            let expected = format!(
+                "{} = {} ± {}",
+                axis.name(),
+                number(x.value),
+                number(x.tolerance)
+            );
+            every(window(records, &x.when), expected, &|r| {
+                let v = r.command[axis.index()];
+                ((v - x.value).abs() <= x.tolerance)
+                    .then_some(())
+                    .ok_or_else(|| format!("{} = {}", axis.name(), number(v)))
+            })
+        }
+        NodeExpectation::CommandWithin(x) => {
+            let axis = x.axis.axis();
+            let expected = format!(
+                "{} within [{}, {}]",
+                axis.name(),
+                number(x.min),
+                number(x.max)
+            );
+            every(window(records, &x.when), expected, &|r| {
+                let v = r.command[axis.index()];
+                (v >= x.min && v <= x.max)
+                    .then_some(())
+                    .ok_or_else(|| format!("{} = {}", axis.name(), number(v)))
+            })
+        }
+        NodeExpectation::SpeedBelow(x) => {
+            let expected = format!("linear speed ≤ {} m/s", number(x.limit));
+            every(window(records, &x.when), expected, &|r| {
+                let speed = r.command.fixed_rows::<3>(0).norm();
+                (speed <= x.limit)
+                    .then_some(())
+                    .ok_or_else(|| format!("linear speed {} m/s", number(speed)))
+            })
+        }
+        NodeExpectation::Mode(x) => {
+            let want = wanted_mode(x.is);
+            every(
+                window(records, &x.when),
+                format!("mode {}", want.name()),
+                &|r| {
+                    let got = r.mode.unwrap_or(ModeKind::Velocity);
+                    (got == want)
+                        .then_some(())
+                        .ok_or_else(|| format!("mode {}", got.name()))
+                },
+            )
+        }
+        NodeExpectation::Fires(x) => {
+            let ticks = window(records, &x.when);
+            match ticks.iter().any(|r| r.fired) {
+                true => None,
+                false => Some((
+                    ticks.first().and_then(t),
+                    "the event fires".into(),
+                    "it never fired in the window".into(),
+                )),
+            }
+        }
+        NodeExpectation::Stored(x) => {
+            let end = records.last().and_then(t);
+            let want: Vec<String> = x.value.iter().map(|v| number(*v)).collect();
+            let expected = format!(
+                "`{}` = ({}) ± {}",
+                x.name,
+                want.join(", "),
+                number(x.tolerance)
+            );
+            let value = stored
+                .iter()
+                .find(|(n, _)| *n == x.name)
+                .and_then(|(_, v)| *v);
+            let numbers: Option<Vec<f64>> = value.map(|v| match v {
+                deft_framework::store::StoredValue::Scalar(a)
+                | deft_framework::store::StoredValue::Angle(a) => vec![a],
+                v => v
+                    .point()
+                    .map_or(Vec::new(), |p| p.iter().copied().collect()),
+            });
+            match numbers {
+                None => Some((end, expected, "nothing stored".into())),
+                Some(got)
+                    if got.len() == x.value.len()
+                        && got
+                            .iter()
+                            .zip(&x.value)
+                            .all(|(g, w)| (g - w).abs() <= x.tolerance) =>
+                {
+                    None
+                }
+                Some(got) => {
+                    let got: Vec<String> = got.iter().map(|v| number(*v)).collect();
+                    Some((end, expected, format!("({})", got.join(", "))))
+                }
+            }
+        }
+        NodeExpectation::Quiet(x) => window(records, &x.when)
+            .iter()
+            .find(|r| r.fired)
+            .map(|r| (t(r), "the event stays quiet".into(), "it fired".into())),
+    }
+}

@@ -1,0 +1,270 @@
+//! Node tests (`*.test.ron`): load one ([`load_node_test`]), checking what it expects
+//! against what its node can do, run it over its scripted percepts ([`run`]), and judge
+//! every expectation, each failure with the expectation's place in the file, the time,
+//! and the expected and actual values.
+
+mod judge;
+mod percepts;
+
+pub use judge::{Failure, judge};
+
+use std::path::{Path, PathBuf};
+
+use deft_framework::form::{Builder, FormError, Seg};
+use deft_framework::{
+    AxisVector, Detector, Effort, ModeKind, Nanos, Node, Percepts, Status, TickContext, TickLog,
+    seconds_to_nanos,
+};
+
+use crate::build::TaskBuilder;
+use crate::check::Checker;
+use crate::load::{Diagnostics, Parsed, load};
+use crate::registry::TaskVocabulary;
+use crate::source::Location;
+use crate::spec::{NodeExpectation, NodeTestSpec, WindowSpec};
+
+/// What is under test.
+pub enum Subject {
+    /// A node (any subtree).
+    Node(Box<dyn Node>),
+    /// An event's detector.
+    Event(Box<dyn Detector>),
+}
+
+/// A node test, loaded and checked.
+pub struct LoadedNodeTest {
+    /// The file.
+    pub path: PathBuf,
+    /// What it says.
+    pub spec: NodeTestSpec,
+    /// The node or detector, built.
+    pub subject: Subject,
+    /// Where each expectation is written, for messages.
+    pub expectation_at: Vec<Location>,
+}
+
+/// One tick of a node test.
+#[derive(Clone, Copy, Debug)]
+pub struct TickRecord {
+    /// Time, ns.
+    pub time_ns: Nanos,
+    /// The node's status (`Running` for an event test).
+    pub status: Status,
+    /// The command its effort solves to.
+    pub command: AxisVector,
+    /// The mode it requested.
+    pub mode: Option<ModeKind>,
+    /// Whether the event under test fired.
+    pub fired: bool,
+    /// The percepts it saw.
+    pub percepts: Percepts,
+}
+
+/// Loads a node test and checks it.
+pub fn load_node_test(path: &Path) -> Result<LoadedNodeTest, Diagnostics> {
+    let parsed: Parsed<NodeTestSpec> = load(path)?;
+    let mut c = parsed.checker();
+    let subject = build_subject(&parsed.spec, &mut c);
+    if let Some(subject) = &subject {
+        check_expectations(&parsed.spec, subject, &mut c);
+    }
+    let expectation_at = (0..parsed.spec.expect.len())
+        .map(|i| c.location_of(&[Seg::Field("expect"), Seg::Index(i)]))
+        .collect();
+    match subject {
+        Some(subject) if c.errors.is_empty() => Ok(LoadedNodeTest {
+            path: path.to_owned(),
+            spec: parsed.spec,
+            subject,
+            expectation_at,
+        }),
+        _ => Err(Diagnostics(c.errors)),
+    }
+}
+
+fn build_subject(spec: &NodeTestSpec, c: &mut Checker) -> Option<Subject> {
+    match (&spec.node, &spec.event) {
+        (Some(node), None) => c.field("node", |c| {
+            let mut b = TaskBuilder::new(c, None);
+            let node = Builder::<TaskVocabulary>::node(&mut b, &[], node);
+            let store = b.store();
+            let flow = b.finish_flow();
+            node.map(|n| match flow.names.is_empty() {
+                true => Subject::Node(n),
+                false => Subject::Node(Box::new(deft_framework::store::StoreScope::new(
+                    n, store, flow.names,
+                ))),
+            })
+        }),
+        (None, Some(event)) => c.field("event", |c| {
+            let mut b = TaskBuilder::new(c, None);
+            let detector = Builder::<TaskVocabulary>::detector(&mut b, &[], event);
+            b.finish_flow();
+            detector.map(Subject::Event)
+        }),
+        (Some(_), Some(_)) => {
+            c.report(
+                FormError::new("a node test has a `node` or an `event`, not both")
+                    .at(&[Seg::Field("event")]),
+            );
+            None
+        }
+        (None, None) => {
+            c.error(
+                "a node test needs the `node` (or `event`) under test",
+                Some("write `node: MoveTo(...)`, or `event: Contact(...)`".into()),
+            );
+            None
+        }
+    }
+}
+
+/// What cannot be expected of the subject: an axis the node cannot command, an event
+/// expectation of a node or a node expectation of an event, a window both `at` and
+/// `from`/`until`. Each at its expectation.
+fn check_expectations(spec: &NodeTestSpec, subject: &Subject, c: &mut Checker) {
+    let axes = match subject {
+        Subject::Node(n) => Some(n.needs().axes),
+        Subject::Event(_) => None,
+    };
+    for (i, e) in spec.expect.iter().enumerate() {
+        let at = |field: &'static str| vec![Seg::Field("expect"), Seg::Index(i), Seg::Field(field)];
+        let here = vec![Seg::Field("expect"), Seg::Index(i)];
+        let (axis, for_event, window) = match e {
+            NodeExpectation::Status(x) => (None, false, &x.when),
+            NodeExpectation::Command(x) => (Some(x.axis), false, &x.when),
+            NodeExpectation::CommandWithin(x) => (Some(x.axis), false, &x.when),
+            NodeExpectation::SpeedBelow(x) => (None, false, &x.when),
+            NodeExpectation::Mode(x) => (None, false, &x.when),
+            NodeExpectation::Fires(x) => (None, true, &x.when),
+            NodeExpectation::Quiet(x) => (None, true, &x.when),
+            NodeExpectation::Stored(x) => {
+                let names: Vec<String> = match subject {
+                    Subject::Node(n) => n.stored().into_iter().map(|(name, _)| name).collect(),
+                    Subject::Event(_) => Vec::new(),
+                };
+                if !names.contains(&x.name) {
+                    let list: Vec<&str> = names.iter().map(String::as_str).collect();
+                    let mut e =
+                        FormError::new(format!("the node stores nothing under `{}`", x.name))
+                            .at(&at("name"));
+                    e.help = crate::source::did_you_mean(&x.name, &list);
+                    c.report(e);
+                }
+                continue;
+            }
+        };
+        match (axes, for_event) {
+            (Some(_), true) => c.report(
+                FormError::new("`Fires` and `Quiet` are for an `event` under test; this test has a `node`")
+                    .at(&here),
+            ),
+            (None, false) => c.report(
+                FormError::new("this expectation is about a node; this test has an `event` (use `Fires` or `Quiet`)")
+                    .at(&here),
+            ),
+            _ => {}
+        }
+        if let (Some(axes), Some(axis)) = (axes, axis)
+            && !axes.contains(axis.axis())
+        {
+            c.report(
+                FormError::new(format!(
+                    "the node commands {}, not `{}`: this expectation could never fail",
+                    if axes.names().is_empty() {
+                        "no axis".to_owned()
+                    } else {
+                        axes.names()
+                    },
+                    axis.axis().name()
+                ))
+                .at(&at("axis")),
+            );
+        }
+        if window.at.is_some() && (window.from.is_some() || window.until.is_some()) {
+            c.report(
+                FormError::new(
+                    "a window is one instant (`at`) or a span (`from`, `until`), not both",
+                )
+                .at(&[Seg::Field("expect"), Seg::Index(i), Seg::Field("when")]),
+            );
+        }
+        if let (Some(from), Some(until)) = (window.from, window.until)
+            && until < from
+        {
+            c.report(
+                FormError::new(format!(
+                    "the window ends ({until} s) before it starts ({from} s)"
+                ))
+                .at(&[Seg::Field("expect"), Seg::Index(i), Seg::Field("when")]),
+            );
+        }
+    }
+}
+
+/// Runs a loaded node test: every tick from 0 to its duration.
+pub fn run(test: &mut LoadedNodeTest) -> Vec<TickRecord> {
+    let period_ns = seconds_to_nanos(test.spec.period).unwrap_or(1).max(1);
+    let end_ns = seconds_to_nanos(test.spec.duration).unwrap_or(0);
+    let mut script = percepts::Script::new(&test.spec.percepts, test.spec.seed);
+    let log = TickLog::default();
+    let mut records = Vec::with_capacity((end_ns / period_ns) as usize + 1);
+    let mut now_ns = 0;
+    while now_ns <= end_ns {
+        log.clear();
+        let percepts = *script.at(now_ns);
+        let ctx = TickContext {
+            now_ns,
+            period_ns,
+            percepts: &percepts,
+            log: &log,
+        };
+        let mut effort = Effort::new();
+        let (status, fired) = match &mut test.subject {
+            Subject::Node(node) => {
+                if now_ns == 0 {
+                    node.start(&ctx);
+                }
+                (node.tick(&ctx, &mut effort), false)
+            }
+            Subject::Event(detector) => {
+                if now_ns == 0 {
+                    detector.reset(&ctx);
+                }
+                let t_s = deft_framework::nanos_to_seconds(now_ns);
+                let node = (test.spec.node_status.iter())
+                    .rfind(|(from, _)| *from <= t_s + 1e-9)
+                    .map_or(Status::Running, |(_, s)| judge::wanted_status(*s));
+                (Status::Running, detector.detect(&ctx, node))
+            }
+        };
+        records.push(TickRecord {
+            time_ns: now_ns,
+            status,
+            command: effort.solve(),
+            mode: effort.mode().map(|m| m.kind()),
+            fired,
+            percepts,
+        });
+        now_ns += period_ns;
+    }
+    records
+}
+
+/// The ticks an expectation's window covers (the first at or after `at`, or every tick
+/// in `[from, until]`).
+fn window<'r>(records: &'r [TickRecord], w: &WindowSpec) -> &'r [TickRecord] {
+    let t = |r: &TickRecord| deft_framework::nanos_to_seconds(r.time_ns);
+    let eps = 1e-9;
+    if let Some(at) = w.at {
+        let i = records.partition_point(|r| t(r) < at - eps);
+        return &records[i.min(records.len())..(i + 1).min(records.len())];
+    }
+    let start = w
+        .from
+        .map_or(0, |f| records.partition_point(|r| t(r) < f - eps));
+    let end = w.until.map_or(records.len(), |u| {
+        records.partition_point(|r| t(r) <= u + eps)
+    });
+    &records[start.min(end)..end]
+}

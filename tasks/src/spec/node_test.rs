@@ -1,0 +1,493 @@
+//! The node-test file format (`*.test.ron`): one node or event under test, scripted
+//! percepts over time, and what it must do — a unit test of a primitive written as a
+//! file, run by `deft test` beside the scenarios.
+
+use deft_framework::form::check::{index_below, non_empty, non_negative, positive};
+use deft_framework::form::{FormError, FormValue};
+use deft_framework::{N_FINGERS, N_STRESS_STRIPS, TACTILE_COLS, TACTILE_ROWS};
+use serde::Deserialize;
+
+use super::{EventSpec, NodeSpec};
+
+/// `#[check(finger_index)]`: a finger index.
+fn finger_index(name: &'static str, i: &u8) -> Result<(), FormError> {
+    index_below(N_FINGERS, "finger", "fingers are 0 and 1")(name, i)
+}
+
+deft_framework::form! {
+    /// A node test: `node` (or `event`) written as in a task file, ticked every `period`
+    /// for `duration` on the scripted `percepts`, checked against `expect`.
+    NodeTestSpec as "NodeTest" {
+        /// What the test shows.
+        #[check(non_empty)]
+        name: String,
+        /// The node under test: a primitive or any subtree, as in a task file. Give this
+        /// or `event`.
+        node: Option<NodeSpec> = None,
+        /// The event under test (its detector), as a transition writes it.
+        event: Option<EventSpec> = None,
+        /// Control period, s.
+        #[check(positive)]
+        period: f64 = 0.01,
+        /// How long to tick, s.
+        #[check(positive)]
+        duration: f64,
+        /// Seed of the channels' noise.
+        seed: u64 = 1,
+        /// The percept channels and their scripts; a channel not listed is absent.
+        percepts: Vec<ChannelSpec> = Vec::new(),
+        /// For an event test: what the phase's node reports over time, as
+        /// `(from time, status)` changes (`Running` before the first); `Done` and
+        /// `Failed` read it.
+        node_status: Vec<(f64, StatusName)> = Vec::new(),
+        /// What the node or event must do.
+        expect: Vec<NodeExpectation>,
+    }
+}
+
+/// `#[check(non_negative_if_set)]`: an optional time, if given, ≥ 0.
+fn non_negative_if_set(name: &'static str, x: &Option<f64>) -> Result<(), FormError> {
+    x.as_ref().map_or(Ok(()), |x| non_negative(name, x))
+}
+
+/// A value over time, s → the channel's unit.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(rename = "signal")]
+pub enum SignalSpec {
+    /// The same value throughout: `Constant(0.1)`.
+    Constant(f64),
+    /// See [`StepSpec`].
+    Step(StepSpec),
+    /// See [`RampSpec`].
+    Ramp(RampSpec),
+    /// Piecewise linear through `(time, value)` points, held before the first and after
+    /// the last: `Points([(0.0, 0.0), (0.5, 1.0)])`.
+    Points(Vec<(f64, f64)>),
+}
+
+impl Default for SignalSpec {
+    fn default() -> Self {
+        SignalSpec::Constant(0.0)
+    }
+}
+
+impl FormValue for SignalSpec {
+    fn check_value(&self, name: &'static str) -> Result<(), FormError> {
+        match self {
+            SignalSpec::Constant(x) => deft_framework::form::check::finite(name, x),
+            SignalSpec::Points(points) => {
+                if points.is_empty() {
+                    return Err(FormError::new(format!(
+                        "`{name}`: `Points` needs at least one point"
+                    )));
+                }
+                points.check_value(name)?;
+                if points.windows(2).any(|w| w[1].0 < w[0].0) {
+                    return Err(FormError::new(format!(
+                        "`{name}`: the points' times must not decrease"
+                    )));
+                }
+                Ok(())
+            }
+            SignalSpec::Step(_) | SignalSpec::Ramp(_) => Ok(()),
+        }
+    }
+
+    fn syntax() -> String {
+        "Constant(x) | Step(...) | Ramp(...) | Points([(t, x), ...])".into()
+    }
+}
+
+impl SignalSpec {
+    /// The value at `t_s`.
+    pub fn at(&self, t_s: f64) -> f64 {
+        match self {
+            SignalSpec::Constant(x) => *x,
+            SignalSpec::Step(s) => {
+                if t_s >= s.at {
+                    s.to
+                } else {
+                    s.from
+                }
+            }
+            SignalSpec::Ramp(r) => {
+                let span = (r.end - r.start).max(f64::MIN_POSITIVE);
+                let u = ((t_s - r.start) / span).clamp(0.0, 1.0);
+                r.from + u * (r.to - r.from)
+            }
+            SignalSpec::Points(p) => {
+                let after = p.partition_point(|&(t, _)| t <= t_s);
+                match (after.checked_sub(1).map(|i| p[i]), p.get(after)) {
+                    (None, Some(&(_, x))) | (Some((_, x)), None) => x,
+                    (Some((t0, x0)), Some(&(t1, x1))) if t1 > t0 => {
+                        x0 + (t_s - t0) / (t1 - t0) * (x1 - x0)
+                    }
+                    (Some((_, x)), Some(_)) => x,
+                    (None, None) => 0.0,
+                }
+            }
+        }
+    }
+}
+
+deft_framework::form! {
+    /// `from` until `at`, then `to`.
+    StepSpec as "Step" {
+        /// When it steps, s.
+        #[check(non_negative)]
+        at: f64,
+        /// Before.
+        from: f64 = 0.0,
+        /// From `at` on.
+        to: f64,
+    }
+}
+
+deft_framework::form! {
+    /// `from` until `start`, linearly to `to` at `end`, then `to`.
+    RampSpec as "Ramp" {
+        /// When it starts, s.
+        #[check(non_negative)]
+        start: f64,
+        /// When it ends, s.
+        #[check(non_negative)]
+        end: f64,
+        /// Before the ramp.
+        from: f64 = 0.0,
+        /// After it.
+        to: f64,
+    }
+}
+
+deft_framework::form! {
+    /// How a channel is sampled: every tick unless `every` is given, from `from` on (no
+    /// sample before: the channel is absent), and no fresh sample after `until` (the last
+    /// one is held, stale). `noise` adds white Gaussian noise of that σ to each sample.
+    SamplingSpec as "Sampling" {
+        /// Time between samples, s (`None`: every tick).
+        #[check(deft_framework::form::check::positive_if_set)]
+        every: Option<f64> = None,
+        /// First sample, s.
+        #[check(non_negative)]
+        from: f64 = 0.0,
+        /// Last sample, s (`None`: to the end).
+        until: Option<f64> = None,
+        /// Noise σ added to every value of a sample, in the channel's unit.
+        #[check(non_negative)]
+        noise: f64 = 0.0,
+    }
+}
+
+deft_framework::form! {
+    /// A finger's normal contact force, N.
+    FingerForceChannel as "FingerForce" {
+        /// Which finger (0: +y side, 1: −y side).
+        #[check(finger_index)]
+        finger: u8,
+        /// The force, N.
+        force: SignalSpec,
+        /// How it is sampled.
+        sampling: SamplingSpec = SamplingSpec::default(),
+    }
+}
+
+deft_framework::form! {
+    /// The tool frame's pose (pointing down, as the integrator plant's) and jaw opening.
+    ToolChannel as "Tool" {
+        /// Tool origin x, base frame, m.
+        x: SignalSpec = SignalSpec::default(),
+        /// Tool origin y, base frame, m.
+        y: SignalSpec = SignalSpec::default(),
+        /// Tool origin z, base frame, m.
+        z: SignalSpec = SignalSpec::default(),
+        /// Yaw about base z, degrees.
+        yaw_deg: SignalSpec = SignalSpec::default(),
+        /// Jaw opening, m.
+        opening: SignalSpec = SignalSpec::Constant(0.05),
+        /// How it is sampled.
+        sampling: SamplingSpec = SamplingSpec::default(),
+    }
+}
+
+deft_framework::form! {
+    /// The wrist force, tool frame, N (torque zero).
+    WristChannel as "Wrist" {
+        /// Force along tool x, N.
+        fx: SignalSpec = SignalSpec::default(),
+        /// Force along tool y, N.
+        fy: SignalSpec = SignalSpec::default(),
+        /// Force along tool z, N.
+        fz: SignalSpec = SignalSpec::default(),
+        /// How it is sampled.
+        sampling: SamplingSpec = SamplingSpec::default(),
+    }
+}
+
+deft_framework::form! {
+    /// A fingertip force/torque sensor's planar wrench (§3.3).
+    TipWrenchChannel as "TipWrench" {
+        /// Which finger.
+        #[check(finger_index)]
+        finger: u8,
+        /// Force along the fingertip's x (outward normal at θ = 0), N.
+        fx: SignalSpec = SignalSpec::default(),
+        /// Force along y, N.
+        fy: SignalSpec = SignalSpec::default(),
+        /// Moment about the cylinder axis, N·m.
+        m: SignalSpec = SignalSpec::default(),
+        /// How it is sampled.
+        sampling: SamplingSpec = SamplingSpec::default(),
+    }
+}
+
+deft_framework::form! {
+    /// A finger's four stress-rate strips, V (strip 0 at the most negative arc).
+    StripsChannel as "Strips" {
+        /// Which finger.
+        #[check(finger_index)]
+        finger: u8,
+        /// One signal per strip, V.
+        #[check(four)]
+        volts: Vec<SignalSpec>,
+        /// How it is sampled.
+        sampling: SamplingSpec = SamplingSpec::default(),
+    }
+}
+
+/// `#[check(four)]`: one signal per strip.
+fn four(name: &'static str, v: &[SignalSpec]) -> Result<(), FormError> {
+    if v.len() == N_STRESS_STRIPS {
+        Ok(())
+    } else {
+        Err(FormError::new(format!(
+            "`{name}` needs {N_STRESS_STRIPS} signals, one per strip, got {}",
+            v.len()
+        )))
+    }
+}
+
+deft_framework::form! {
+    /// A finger's tactile frame: an 8×8 grid of pressures, Pa (row `i` around the
+    /// circumference, column `j` along the axis), scaled over time by `scale`.
+    TactileChannel as "Tactile" {
+        /// Which finger.
+        #[check(finger_index)]
+        finger: u8,
+        /// Pressure per taxel, Pa: 8 rows of 8.
+        #[check(grid)]
+        pressure_pa: Vec<Vec<f64>>,
+        /// Multiplies the grid.
+        scale: SignalSpec = SignalSpec::Constant(1.0),
+        /// How it is sampled.
+        sampling: SamplingSpec = SamplingSpec::default(),
+    }
+}
+
+/// `#[check(grid)]`: 8 rows of 8.
+fn grid(name: &'static str, g: &[Vec<f64>]) -> Result<(), FormError> {
+    if g.len() == TACTILE_ROWS && g.iter().all(|r| r.len() == TACTILE_COLS) {
+        Ok(())
+    } else {
+        Err(FormError::new(format!(
+            "`{name}` must be {TACTILE_ROWS} rows of {TACTILE_COLS} pressures"
+        )))
+    }
+}
+
+deft_framework::form_enum! {
+    /// A scripted percept channel.
+    ChannelSpec as "channel" {
+        FingerForce(FingerForceChannel),
+        Tool(ToolChannel),
+        Wrist(WristChannel),
+        TipWrench(TipWrenchChannel),
+        Strips(StripsChannel),
+        Tactile(TactileChannel),
+    }
+}
+
+/// An axis of the command, as traces name it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename = "axis", rename_all = "lowercase")]
+pub enum AxisName {
+    /// Tool-frame x velocity, m/s.
+    Vx,
+    /// Tool-frame y velocity (the jaw axis), m/s.
+    Vy,
+    /// Tool-frame z velocity, m/s.
+    Vz,
+    /// Angular velocity about tool x, rad/s.
+    Wx,
+    /// About tool y, rad/s.
+    Wy,
+    /// About tool z, rad/s.
+    Wz,
+    /// Jaw opening rate, m/s (positive opens).
+    Grip,
+}
+
+deft_framework::form_value!(AxisName => "vx | vy | vz | wx | wy | wz | grip");
+
+impl AxisName {
+    /// The framework's axis.
+    pub fn axis(self) -> deft_framework::Axis {
+        use deft_framework::Axis;
+        match self {
+            AxisName::Vx => Axis::Vx,
+            AxisName::Vy => Axis::Vy,
+            AxisName::Vz => Axis::Vz,
+            AxisName::Wx => Axis::Wx,
+            AxisName::Wy => Axis::Wy,
+            AxisName::Wz => Axis::Wz,
+            AxisName::Grip => Axis::Grip,
+        }
+    }
+}
+
+/// A node's status, as a test names it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename = "status")]
+pub enum StatusName {
+    /// Still working.
+    Running,
+    /// Goal met.
+    Done,
+    /// Cannot reach its goal.
+    Failed,
+}
+
+deft_framework::form_value!(StatusName => "Running | Done | Failed");
+
+/// A control mode kind, as a test names it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename = "mode")]
+pub enum ModeName {
+    /// Tool-frame velocity.
+    Velocity,
+    /// Force float (§4.3.2).
+    ForceFloat,
+    /// Object stiffness (§5.2).
+    ObjectStiffness,
+}
+
+deft_framework::form_value!(ModeName => "Velocity | ForceFloat | ObjectStiffness");
+
+deft_framework::form! {
+    /// When an expectation is checked: at the first tick at or after `at`, or at every
+    /// tick from `from` to `until` (either end open); with neither, every tick.
+    WindowSpec as "Window" {
+        /// One instant, s.
+        #[check(non_negative_if_set)]
+        at: Option<f64> = None,
+        /// Window start, s.
+        from: Option<f64> = None,
+        /// Window end, s (inclusive).
+        until: Option<f64> = None,
+    }
+}
+
+deft_framework::form! {
+    /// The node reports this status.
+    StatusExpectation as "Status" {
+        /// The status.
+        is: StatusName,
+        /// When.
+        when: WindowSpec = WindowSpec::default(),
+    }
+}
+
+deft_framework::form! {
+    /// The command the node's effort solves to, on one axis, is `value` ± `tolerance`.
+    CommandExpectation as "Command" {
+        /// The axis.
+        axis: AxisName,
+        /// Expected value, the axis's unit.
+        value: f64,
+        /// Allowed deviation either way.
+        #[check(non_negative)]
+        tolerance: f64 = 1e-9,
+        /// When.
+        when: WindowSpec = WindowSpec::default(),
+    }
+}
+
+deft_framework::form! {
+    /// The command on one axis stays within `[min, max]` (a "never" check: the grip
+    /// never opens is `CommandWithin(axis: grip, max: 0.0)`).
+    CommandWithinExpectation as "CommandWithin" {
+        /// The axis.
+        axis: AxisName,
+        /// Lowest allowed.
+        min: f64 = f64::NEG_INFINITY,
+        /// Highest allowed.
+        max: f64 = f64::INFINITY,
+        /// When (every tick by default).
+        when: WindowSpec = WindowSpec::default(),
+    }
+}
+
+deft_framework::form! {
+    /// The commanded linear speed (`|(vx, vy, vz)|`) never exceeds `limit`, m/s.
+    SpeedBelowExpectation as "SpeedBelow" {
+        /// The limit, m/s.
+        #[check(non_negative)]
+        limit: f64,
+        /// When (every tick by default).
+        when: WindowSpec = WindowSpec::default(),
+    }
+}
+
+deft_framework::form! {
+    /// The node requests this control mode (`Velocity`: requests none).
+    ModeExpectation as "Mode" {
+        /// The mode.
+        is: ModeName,
+        /// When.
+        when: WindowSpec = WindowSpec::default(),
+    }
+}
+
+deft_framework::form! {
+    /// The event under test fires at least once in the window.
+    FiresExpectation as "Fires" {
+        /// When.
+        when: WindowSpec = WindowSpec::default(),
+    }
+}
+
+deft_framework::form! {
+    /// The event under test never fires in the window.
+    QuietExpectation as "Quiet" {
+        /// When.
+        when: WindowSpec = WindowSpec::default(),
+    }
+}
+
+deft_framework::form! {
+    /// At the end of the test, the node has stored `value` ± `tolerance` under `name`
+    /// (SI units; an angle in rad, a point or pose by its position, each coordinate).
+    StoredExpectation as "Stored" {
+        /// The name it stores under.
+        #[check(non_empty)]
+        name: String,
+        /// Expected value: one number, or three for a point.
+        value: Vec<f64>,
+        /// Allowed deviation of each number.
+        #[check(non_negative)]
+        tolerance: f64 = 1e-9,
+    }
+}
+
+deft_framework::form_enum! {
+    /// What a node or event under test must do.
+    NodeExpectation as "node expectation" {
+        Status(StatusExpectation),
+        Command(CommandExpectation),
+        CommandWithin(CommandWithinExpectation),
+        SpeedBelow(SpeedBelowExpectation),
+        Mode(ModeExpectation),
+        Fires(FiresExpectation),
+        Quiet(QuietExpectation),
+        Stored(StoredExpectation),
+    }
+}
