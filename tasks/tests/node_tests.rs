@@ -160,7 +160,7 @@ fn bad_node_test_files_are_located_errors() {
         "event_expectation",
         "Status(is: Running, when: Window(until: 0.49)),",
         "Fires(when: Window(until: 0.49)),",
-        "error: `Fires` and `Quiet` are for an `event` under test; this test has a `node`",
+        "error: for a node under test, name the event: `Fires(event: \"Contact\", ...)`",
         "Fires(",
     );
     check_error(
@@ -206,5 +206,16 @@ fn deft_check_reads_a_node_test() {
             .starts_with("ok: node test `MakeContact closes until a finger touches, then stops`"),
         "{}",
         out.stdout
+    );
+}
+
+#[test]
+fn a_node_test_too_long_to_run_is_a_located_error() {
+    check_error(
+        "long",
+        "duration: 1.0,",
+        "duration: 100000.0,",
+        "error: 10000000 ticks (100000 s every 0.01 s) is more than a node test runs (1000000)",
+        "100000.0",
     );
 }

@@ -44,6 +44,26 @@ fn wanted_mode(m: ModeName) -> ModeKind {
     }
 }
 
+/// How a `Fires`/`Quiet` reads a tick: the event under test, or the named kind a
+/// node's phase machines raised.
+fn fired_by(event: &Option<String>) -> impl Fn(&TickRecord) -> bool {
+    let kind = event.as_ref().and_then(|name| {
+        (crate::spec::EventSpec::docs().into_iter())
+            .find(|d| d.name == name)
+            .map(|d| deft_framework::EventKind::new(d.name))
+    });
+    move |r| match kind {
+        Some(kind) => r.events.contains(kind),
+        None => r.fired,
+    }
+}
+
+fn event_name(event: &Option<String>) -> String {
+    event
+        .as_ref()
+        .map_or("the event".to_owned(), |e| format!("`{e}`"))
+}
+
 /// What the node stored by the end, by name.
 pub type Stored = [(String, Option<deft_framework::store::StoredValue>)];
 
@@ -147,11 +167,12 @@ fn judge_one(
         }
         NodeExpectation::Fires(x) => {
             let ticks = window(records, &x.when);
-            match ticks.iter().any(|r| r.fired) {
+            let fired = fired_by(&x.event);
+            match ticks.iter().any(&fired) {
                 true => None,
                 false => Some((
                     ticks.first().and_then(t),
-                    "the event fires".into(),
+                    format!("{} fires", event_name(&x.event)),
                     "it never fired in the window".into(),
                 )),
             }
@@ -193,9 +214,12 @@ fn judge_one(
                 }
             }
         }
-        NodeExpectation::Quiet(x) => window(records, &x.when)
-            .iter()
-            .find(|r| r.fired)
-            .map(|r| (t(r), "the event stays quiet".into(), "it fired".into())),
+        NodeExpectation::Quiet(x) => {
+            let fired = fired_by(&x.event);
+            let quiet = format!("{} stays quiet", event_name(&x.event));
+            (window(records, &x.when).iter())
+                .find(|r| fired(r))
+                .map(|r| (t(r), quiet, "it fired".into()))
+        }
     }
 }

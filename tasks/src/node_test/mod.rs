@@ -12,8 +12,8 @@ use std::path::{Path, PathBuf};
 
 use deft_framework::form::{Builder, FormError, Seg};
 use deft_framework::{
-    AxisVector, Detector, Effort, ModeKind, Nanos, Node, Percepts, Status, TickContext, TickLog,
-    seconds_to_nanos,
+    AxisVector, Detector, Effort, EventSet, ModeKind, Nanos, Node, Percepts, Status, TickContext,
+    TickLog, seconds_to_nanos,
 };
 
 use crate::build::TaskBuilder;
@@ -21,7 +21,10 @@ use crate::check::Checker;
 use crate::load::{Diagnostics, Parsed, load};
 use crate::registry::TaskVocabulary;
 use crate::source::Location;
-use crate::spec::{NodeExpectation, NodeTestSpec, WindowSpec};
+use crate::spec::{EventSpec, NodeExpectation, NodeTestSpec, WindowSpec};
+
+/// Most ticks a node test runs (its records are kept in memory).
+pub const MAX_TICKS: usize = 1_000_000;
 
 /// What is under test.
 pub enum Subject {
@@ -56,6 +59,8 @@ pub struct TickRecord {
     pub mode: Option<ModeKind>,
     /// Whether the event under test fired.
     pub fired: bool,
+    /// The events the node's phase machines raised.
+    pub events: EventSet,
     /// The percepts it saw.
     pub percepts: Percepts,
 }
@@ -64,6 +69,18 @@ pub struct TickRecord {
 pub fn load_node_test(path: &Path) -> Result<LoadedNodeTest, Diagnostics> {
     let parsed: Parsed<NodeTestSpec> = load(path)?;
     let mut c = parsed.checker();
+    let ticks = parsed.spec.duration / parsed.spec.period;
+    if ticks > MAX_TICKS as f64 {
+        c.report(
+            FormError::new(format!(
+                "{ticks:.0} ticks ({} s every {} s) is more than a node test runs ({MAX_TICKS})",
+                parsed.spec.duration, parsed.spec.period
+            ))
+            .with_help("a node test is a unit test: shorten `duration` or lengthen `period`")
+            .at(&[Seg::Field("duration")]),
+        );
+        return Err(Diagnostics(c.errors));
+    }
     let subject = build_subject(&parsed.spec, &mut c);
     if let Some(subject) = &subject {
         check_expectations(&parsed.spec, subject, &mut c);
@@ -130,14 +147,41 @@ fn check_expectations(spec: &NodeTestSpec, subject: &Subject, c: &mut Checker) {
     for (i, e) in spec.expect.iter().enumerate() {
         let at = |field: &'static str| vec![Seg::Field("expect"), Seg::Index(i), Seg::Field(field)];
         let here = vec![Seg::Field("expect"), Seg::Index(i)];
+        let named_event = match e {
+            NodeExpectation::Fires(x) => Some(&x.event),
+            NodeExpectation::Quiet(x) => Some(&x.event),
+            _ => None,
+        };
+        if let Some(named) = named_event {
+            let names: Vec<&str> = EventSpec::docs().iter().map(|d| d.name).collect();
+            match (named, axes) {
+                (None, Some(_)) => c.report(
+                    FormError::new(
+                        "for a node under test, name the event: `Fires(event: \"Contact\", ...)`",
+                    )
+                    .at(&here),
+                ),
+                (Some(_), None) => c.report(
+                    FormError::new("the event under test is the one checked: leave `event` out")
+                        .at(&at("event")),
+                ),
+                (Some(name), Some(_)) if !names.contains(&name.as_str()) => {
+                    let mut err =
+                        FormError::new(format!("unknown event `{name}`")).at(&at("event"));
+                    err.help = crate::source::did_you_mean(name, &names);
+                    c.report(err);
+                }
+                _ => {}
+            }
+        }
         let (axis, for_event, window) = match e {
             NodeExpectation::Status(x) => (None, false, &x.when),
             NodeExpectation::Command(x) => (Some(x.axis), false, &x.when),
             NodeExpectation::CommandWithin(x) => (Some(x.axis), false, &x.when),
             NodeExpectation::SpeedBelow(x) => (None, false, &x.when),
             NodeExpectation::Mode(x) => (None, false, &x.when),
-            NodeExpectation::Fires(x) => (None, true, &x.when),
-            NodeExpectation::Quiet(x) => (None, true, &x.when),
+            NodeExpectation::Fires(x) => (None, x.event.is_none(), &x.when),
+            NodeExpectation::Quiet(x) => (None, x.event.is_none(), &x.when),
             NodeExpectation::Stored(x) => {
                 let names: Vec<String> = match subject {
                     Subject::Node(n) => n.stored().into_iter().map(|(name, _)| name).collect(),
@@ -155,10 +199,7 @@ fn check_expectations(spec: &NodeTestSpec, subject: &Subject, c: &mut Checker) {
             }
         };
         match (axes, for_event) {
-            (Some(_), true) => c.report(
-                FormError::new("`Fires` and `Quiet` are for an `event` under test; this test has a `node`")
-                    .at(&here),
-            ),
+            (Some(_), true) => {} // reported above: a node's Fires names its event
             (None, false) => c.report(
                 FormError::new("this expectation is about a node; this test has an `event` (use `Fires` or `Quiet`)")
                     .at(&here),
@@ -244,6 +285,7 @@ pub fn run(test: &mut LoadedNodeTest) -> Vec<TickRecord> {
             command: effort.solve(),
             mode: effort.mode().map(|m| m.kind()),
             fired,
+            events: log.events(),
             percepts,
         });
         now_ns += period_ns;

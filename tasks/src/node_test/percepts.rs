@@ -81,6 +81,7 @@ fn sampling(spec: &ChannelSpec) -> &SamplingSpec {
         ChannelSpec::TipWrench(c) => &c.sampling,
         ChannelSpec::Strips(c) => &c.sampling,
         ChannelSpec::Tactile(c) => &c.sampling,
+        ChannelSpec::TactileContact(c) => &c.sampling,
     }
 }
 
@@ -168,6 +169,39 @@ fn write(
             }
             p.fingers[usize::from(c.finger)].tactile = stamp(frame, now_ns);
         }
+        ChannelSpec::TactileContact(c) => {
+            let (arc, axial, force) = (c.arc.at(t_s), c.axial.at(t_s), c.force.at(t_s));
+            let mut frame = TactileFrame::default();
+            let spot = |(s, a): (f64, f64)| {
+                let d2 = (s - arc).powi(2) + (a - axial).powi(2);
+                (-d2 / (2.0 * c.spread * c.spread)).exp()
+            };
+            let mut sum = 0.0;
+            for i in 0..TACTILE_ROWS {
+                for j in 0..TACTILE_COLS {
+                    let w = spot(frame.taxel_position_m(i, j));
+                    frame.pressure_pa[i][j] = w;
+                    sum += w;
+                }
+            }
+            // Scaled so that the array's total force is the contact force.
+            let scale = if sum > 0.0 {
+                force / (sum * frame.taxel_area_m2)
+            } else {
+                0.0
+            };
+            for row in &mut frame.pressure_pa {
+                for pa in row.iter_mut() {
+                    *pa = *pa * scale
+                        + if sigma > 0.0 {
+                            noise.gaussian(sigma)
+                        } else {
+                            0.0
+                        };
+                }
+            }
+            p.fingers[usize::from(c.finger)].tactile = stamp(frame, now_ns);
+        }
     }
 }
 
@@ -185,6 +219,7 @@ fn mark_stale(p: &mut Percepts, spec: &ChannelSpec) {
         ChannelSpec::TipWrench(c) => stale(&mut p.fingers[usize::from(c.finger)].tip_wrench),
         ChannelSpec::Strips(c) => stale(&mut p.fingers[usize::from(c.finger)].stress_rate_v),
         ChannelSpec::Tactile(c) => stale(&mut p.fingers[usize::from(c.finger)].tactile),
+        ChannelSpec::TactileContact(c) => stale(&mut p.fingers[usize::from(c.finger)].tactile),
     }
 }
 
@@ -196,6 +231,25 @@ mod tests {
     fn script(text: &str) -> Script {
         let channels: Vec<ChannelSpec> = ron_options().from_str(text).unwrap();
         Script::new(&channels, 1)
+    }
+
+    #[test]
+    fn a_synthesised_contact_carries_its_force_centred_where_it_is_placed() {
+        let mut s = script(
+            "[TactileContact(finger: 1, arc: Constant(0.003), axial: Constant(-0.001), force: Constant(0.8))]",
+        );
+        let frame = s.at(0).fingers[1].tactile.unwrap().value;
+        assert!((frame.total_force_n() - 0.8).abs() < 1e-12);
+        let (mut arc, mut axial, mut sum) = (0.0, 0.0, 0.0);
+        for i in 0..TACTILE_ROWS {
+            for j in 0..TACTILE_COLS {
+                let (s, a) = frame.taxel_position_m(i, j);
+                let p = frame.pressure_pa[i][j];
+                (arc, axial, sum) = (arc + s * p, axial + a * p, sum + p);
+            }
+        }
+        // Well inside the array, the centroid lands on the contact.
+        assert!((arc / sum - 0.003).abs() < 1e-4 && (axial / sum + 0.001).abs() < 1e-4);
     }
 
     #[test]

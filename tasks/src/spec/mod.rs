@@ -17,8 +17,8 @@ pub use node_test::{
     AxisName, ChannelSpec, CommandExpectation, CommandWithinExpectation, FingerForceChannel,
     FiresExpectation, ModeExpectation, ModeName, NodeExpectation, NodeTestSpec, QuietExpectation,
     RampSpec, SamplingSpec, SignalSpec, SpeedBelowExpectation, StatusExpectation, StatusName,
-    StepSpec, StoredExpectation, StripsChannel, TactileChannel, TipWrenchChannel, ToolChannel,
-    WindowSpec, WristChannel,
+    StepSpec, StoredExpectation, StripsChannel, TactileChannel, TactileContactChannel,
+    TipWrenchChannel, ToolChannel, WindowSpec, WristChannel,
 };
 pub use scenario::{ScenarioSpec, TaskSource};
 pub use task::TaskSpec;

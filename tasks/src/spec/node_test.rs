@@ -294,9 +294,33 @@ fn grid(name: &'static str, g: &[Vec<f64>]) -> Result<(), FormError> {
     }
 }
 
+deft_framework::form! {
+    /// A contact to synthesise on a finger's tactile array: a Gaussian pressure spot of
+    /// `force` newtons centred at (`arc`, `axial`), its spread `spread`. An idealised
+    /// pressure distribution, not the rubber model of the finger rig (run a scenario for
+    /// the sensor's physics): enough to drive a localiser or a detector.
+    TactileContactChannel as "TactileContact" {
+        /// Which finger.
+        #[check(finger_index)]
+        finger: u8,
+        /// Contact position along the circumference from the θ = 0 line, m.
+        arc: SignalSpec = SignalSpec::default(),
+        /// Contact position along the cylinder axis, m.
+        axial: SignalSpec = SignalSpec::default(),
+        /// Total contact force, N.
+        force: SignalSpec,
+        /// Standard deviation of the pressure spot on the taxel layer, m.
+        #[check(positive)]
+        spread: f64 = 0.0015,
+        /// How it is sampled (a tactile array scans at 25-30 Hz: `every: 0.033`).
+        sampling: SamplingSpec = SamplingSpec::default(),
+    }
+}
+
 deft_framework::form_enum! {
     /// A scripted percept channel.
     ChannelSpec as "channel" {
+        TactileContact(TactileContactChannel),
         FingerForce(FingerForceChannel),
         Tool(ToolChannel),
         Wrist(WristChannel),
@@ -448,16 +472,23 @@ deft_framework::form! {
 }
 
 deft_framework::form! {
-    /// The event under test fires at least once in the window.
+    /// The event under test (or, for a node, the named event its phase machines raise)
+    /// fires at least once in the window.
     FiresExpectation as "Fires" {
+        /// For a node under test: the kind of event (`Contact`, `Done`, ...) a phase
+        /// machine inside it raises. Left out for an event under test.
+        event: Option<String> = None,
         /// When.
         when: WindowSpec = WindowSpec::default(),
     }
 }
 
 deft_framework::form! {
-    /// The event under test never fires in the window.
+    /// The event under test (or the named event a node raises) never fires in the
+    /// window.
     QuietExpectation as "Quiet" {
+        /// For a node under test: the kind of event, as for `Fires`.
+        event: Option<String> = None,
         /// When.
         when: WindowSpec = WindowSpec::default(),
     }
