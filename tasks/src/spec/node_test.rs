@@ -195,13 +195,13 @@ deft_framework::form! {
     /// The tool frame's pose (pointing down, as the integrator plant's) and jaw opening.
     ToolChannel as "Tool" {
         /// Tool origin x, base frame, m.
-        x: SignalSpec = SignalSpec::default(),
+        x: SignalSpec = SignalSpec::Constant(0.0),
         /// Tool origin y, base frame, m.
-        y: SignalSpec = SignalSpec::default(),
+        y: SignalSpec = SignalSpec::Constant(0.0),
         /// Tool origin z, base frame, m.
-        z: SignalSpec = SignalSpec::default(),
+        z: SignalSpec = SignalSpec::Constant(0.0),
         /// Yaw about base z, degrees.
-        yaw_deg: SignalSpec = SignalSpec::default(),
+        yaw_deg: SignalSpec = SignalSpec::Constant(0.0),
         /// Jaw opening, m.
         opening: SignalSpec = SignalSpec::Constant(0.05),
         /// How it is sampled.
@@ -213,11 +213,11 @@ deft_framework::form! {
     /// The wrist force, tool frame, N (torque zero).
     WristChannel as "Wrist" {
         /// Force along tool x, N.
-        fx: SignalSpec = SignalSpec::default(),
+        fx: SignalSpec = SignalSpec::Constant(0.0),
         /// Force along tool y, N.
-        fy: SignalSpec = SignalSpec::default(),
+        fy: SignalSpec = SignalSpec::Constant(0.0),
         /// Force along tool z, N.
-        fz: SignalSpec = SignalSpec::default(),
+        fz: SignalSpec = SignalSpec::Constant(0.0),
         /// How it is sampled.
         sampling: SamplingSpec = SamplingSpec::default(),
     }
@@ -230,11 +230,11 @@ deft_framework::form! {
         #[check(finger_index)]
         finger: u8,
         /// Force along the fingertip's x (outward normal at θ = 0), N.
-        fx: SignalSpec = SignalSpec::default(),
+        fx: SignalSpec = SignalSpec::Constant(0.0),
         /// Force along y, N.
-        fy: SignalSpec = SignalSpec::default(),
+        fy: SignalSpec = SignalSpec::Constant(0.0),
         /// Moment about the cylinder axis, N·m.
-        m: SignalSpec = SignalSpec::default(),
+        m: SignalSpec = SignalSpec::Constant(0.0),
         /// How it is sampled.
         sampling: SamplingSpec = SamplingSpec::default(),
     }
@@ -304,9 +304,9 @@ deft_framework::form! {
         #[check(finger_index)]
         finger: u8,
         /// Contact position along the circumference from the θ = 0 line, m.
-        arc: SignalSpec = SignalSpec::default(),
+        arc: SignalSpec = SignalSpec::Constant(0.0),
         /// Contact position along the cylinder axis, m.
-        axial: SignalSpec = SignalSpec::default(),
+        axial: SignalSpec = SignalSpec::Constant(0.0),
         /// Total contact force, N.
         force: SignalSpec,
         /// Standard deviation of the pressure spot on the taxel layer, m.
