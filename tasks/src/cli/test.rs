@@ -27,22 +27,12 @@ pub fn test(paths: &[PathBuf]) -> Exit {
     }
     let (node_tests, scenarios): (Vec<PathBuf>, Vec<PathBuf>) =
         found.into_iter().partition(|p| is_node_test(p));
-    let (mut passed, mut failed, mut bad_input) = (0, 0, false);
+    let mut tally = Tally::default();
     for path in &node_tests {
         match load_and_evaluate(path) {
-            Err(d) => {
-                failed += 1;
-                bad_input = true;
-                outln!("ERROR {}", path.display());
-                errln!("{d}");
-            }
+            Err(d) => tally.bad_input(path, &d),
             Ok(report) => {
-                let ok = report.failures.is_empty();
-                if ok {
-                    passed += 1;
-                } else {
-                    failed += 1;
-                }
+                let ok = tally.count(report.failures.is_empty());
                 outln!(
                     "{} {} ({}): {} of {} expectations",
                     if ok { "PASS " } else { "FAIL " },
@@ -59,19 +49,9 @@ pub fn test(paths: &[PathBuf]) -> Exit {
     }
     for (path, result) in scenarios.iter().zip(run_all(&scenarios)) {
         match result {
-            Err(d) => {
-                failed += 1;
-                bad_input = true;
-                outln!("ERROR {}", path.display());
-                errln!("{d}");
-            }
+            Err(d) => tally.bad_input(path, &d),
             Ok(report) => {
-                let ok = report.passed();
-                if ok {
-                    passed += 1;
-                } else {
-                    failed += 1;
-                }
+                let ok = tally.count(report.passed());
                 outln!(
                     "{} {} ({}): {} at {:.3} s",
                     if ok { "PASS " } else { "FAIL " },
@@ -99,12 +79,40 @@ pub fn test(paths: &[PathBuf]) -> Exit {
             }
         }
     }
-    outln!("{passed} passed, {failed} failed");
-    if bad_input {
+    outln!("{} passed, {} failed", tally.passed, tally.failed);
+    if tally.bad_input {
         Exit::BadInput
-    } else if failed > 0 {
+    } else if tally.failed > 0 {
         Exit::Failed
     } else {
         Exit::Ok
+    }
+}
+
+/// How many files passed and failed, and whether any was bad input.
+#[derive(Default)]
+struct Tally {
+    passed: usize,
+    failed: usize,
+    bad_input: bool,
+}
+
+impl Tally {
+    /// Counts a file that ran; returns whether it passed.
+    fn count(&mut self, ok: bool) -> bool {
+        if ok {
+            self.passed += 1;
+        } else {
+            self.failed += 1;
+        }
+        ok
+    }
+
+    /// Counts a file that could not be loaded, and prints why.
+    fn bad_input(&mut self, path: &std::path::Path, d: &crate::load::Diagnostics) {
+        self.failed += 1;
+        self.bad_input = true;
+        outln!("ERROR {}", path.display());
+        errln!("{d}");
     }
 }
