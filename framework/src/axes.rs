@@ -8,7 +8,9 @@ pub const N_AXES: usize = 7;
 /// One axis of the command space `vx vy vz wx wy wz grip`, expressed in the tool frame
 /// (the frame between the fingertips). Linear axes are m/s, angular rad/s, and `Grip` is
 /// the rate of change of the jaw opening in m/s (positive opens).
+/// Files write it as traces name it (`vx` … `grip`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename = "axis", rename_all = "lowercase")]
 pub enum Axis {
     /// Linear velocity along the tool x axis, m/s.
     Vx,
@@ -56,6 +58,8 @@ impl Axis {
         }
     }
 }
+
+crate::form_value!(Axis => "vx | vy | vz | wx | wy | wz | grip");
 
 /// A set of axes, as a bit mask over [`Axis::index`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]

@@ -13,6 +13,7 @@ pub type AxisVector = SVector<f64, N_AXES>;
 
 /// The kinds of control mode, without their parameters.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename = "mode")]
 pub enum ModeKind {
     /// Tool-frame velocity control.
     Velocity,
@@ -21,6 +22,8 @@ pub enum ModeKind {
     /// Cartesian object stiffness control (§5.2).
     ObjectStiffness,
 }
+
+crate::form_value!(ModeKind => "Velocity | ForceFloat | ObjectStiffness");
 
 impl ModeKind {
     /// Every mode kind.

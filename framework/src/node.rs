@@ -10,7 +10,8 @@ use crate::store::{SlotId, StoredValue, TickWrites};
 use crate::time::Nanos;
 
 /// What a node reports after a tick.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename = "status")]
 pub enum Status {
     /// Still working towards its goal.
     Running,
@@ -36,6 +37,8 @@ impl Status {
         }
     }
 }
+
+crate::form_value!(Status => "Running | Done | Failed");
 
 /// Per-tick notes that nodes deep in the tree leave for the trace (events that fired,
 /// the active phase). Interior mutability keeps the tick signature `&TickContext`.

@@ -1,7 +1,7 @@
 //! [`TaskBuilder`]: the framework's [`Builder`] over a file, through a [`Checker`].
 
 use deft_framework::form::{Builder, FormError, Seg};
-use deft_framework::store::{FlowRecorder, StoreReader, StoreWriter, ValueType};
+use deft_framework::store::{FlowRecorder, StoreReader, StoreScope, StoreWriter, ValueType};
 use deft_framework::{Detector, Node, PlantSpec};
 
 use super::plant_check::lacks;
@@ -43,25 +43,25 @@ impl<'c, 'f> TaskBuilder<'c, 'f> {
     }
 
     /// Checks the stored values of everything built (errors and warnings reported at
-    /// their values); the flow recorded, for the store's handle and names.
-    pub fn finish_flow(self) -> deft_framework::store::FlowReport {
+    /// their values) and returns `root` ready to run: the root of a tree that stores
+    /// values gets the scope that empties its store as each run starts.
+    pub fn finish(self, root: Option<Box<dyn Node>>) -> Option<Box<dyn Node>> {
         if !self.c.errors.is_empty() {
             // A tree that did not build is not analysed: its flow may lack children.
-            return deft_framework::store::FlowReport::default();
+            return root;
         }
-        let store_report = self.flow.finish(&did_you_mean);
-        for e in &store_report.errors {
-            self.c.report(e.clone());
+        let store = self.flow.store().clone();
+        let report = self.flow.finish(&did_you_mean);
+        for e in report.errors {
+            self.c.report(e);
         }
-        for w in &store_report.warnings {
-            self.c.warn(w.clone());
+        for w in report.warnings {
+            self.c.warn(w);
         }
-        store_report
-    }
-
-    /// The store the built nodes' handles point into.
-    pub fn store(&self) -> std::sync::Arc<deft_framework::store::Store> {
-        self.flow.store().clone()
+        root.map(|root| match report.names.is_empty() {
+            true => root,
+            false => Box::new(StoreScope::new(root, store, report.names)) as Box<dyn Node>,
+        })
     }
 
     /// Runs `f` with the checker at `at` below where it is.
@@ -103,7 +103,7 @@ impl Builder<TaskVocabulary> for TaskBuilder<'_, '_> {
             b.depth += 1;
             b.nodes += 1;
             let before = b.c.errors.len();
-            let parent = b.flow.enter(spec.name());
+            let parent = b.flow.enter();
             let node = spec.build(b);
             b.flow.leave(parent);
             b.depth -= 1;
@@ -121,7 +121,7 @@ impl Builder<TaskVocabulary> for TaskBuilder<'_, '_> {
     fn detector(&mut self, at: &[Seg], spec: &EventSpec) -> Option<Box<dyn Detector>> {
         self.under(at, |b| {
             let before = b.c.errors.len();
-            let parent = b.flow.enter(spec.name());
+            let parent = b.flow.enter();
             let detector = spec.build(b);
             b.flow.leave(parent);
             let detector = detector?;

@@ -8,7 +8,6 @@ mod plant_check;
 
 pub use builder::{MAX_NODE_DEPTH, TaskBuilder};
 
-use deft_framework::store::StoreScope;
 use deft_framework::{Node, PlantSpec};
 
 use crate::check::Checker;
@@ -38,14 +37,7 @@ pub fn build_task_counting(
         let mut b = TaskBuilder::new(c, plant);
         let root = deft_framework::form::Builder::<TaskVocabulary>::node(&mut b, &[], &task.root);
         let nodes = b.nodes_built();
-        let store = b.store();
-        let flow = b.finish_flow();
-        // Only a task that stores values gets the scope that empties its store per run.
-        let root = root.map(|root| match flow.names.is_empty() {
-            true => root,
-            false => Box::new(StoreScope::new(root, store, flow.names)) as Box<dyn Node>,
-        });
-        (root, nodes)
+        (b.finish(root), nodes)
     });
     (if c.errors.len() > before { None } else { root }, nodes)
 }

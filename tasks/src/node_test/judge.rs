@@ -4,7 +4,7 @@ use deft_framework::{ModeKind, Status, nanos_to_seconds};
 
 use super::{TickRecord, window};
 use crate::format::number;
-use crate::spec::{ModeName, NodeExpectation, StatusName};
+use crate::spec::NodeExpectation;
 
 /// An expectation that did not hold: which, when, what was expected and what came.
 #[derive(Clone, Debug, PartialEq)]
@@ -24,23 +24,6 @@ fn status_name(s: Status) -> &'static str {
         Status::Running => "Running",
         Status::Done => "Done",
         Status::Failed => "Failed",
-    }
-}
-
-/// The framework's status a test names.
-pub(super) fn wanted_status(s: StatusName) -> Status {
-    match s {
-        StatusName::Running => Status::Running,
-        StatusName::Done => Status::Done,
-        StatusName::Failed => Status::Failed,
-    }
-}
-
-fn wanted_mode(m: ModeName) -> ModeKind {
-    match m {
-        ModeName::Velocity => ModeKind::Velocity,
-        ModeName::ForceFloat => ModeKind::ForceFloat,
-        ModeName::ObjectStiffness => ModeKind::ObjectStiffness,
     }
 }
 
@@ -102,7 +85,7 @@ fn judge_one(
         };
     match e {
         NodeExpectation::Status(x) => {
-            let want = wanted_status(x.is);
+            let want = x.is;
             every(
                 window(records, &x.when),
                 format!("status {}", status_name(want)),
@@ -114,7 +97,7 @@ fn judge_one(
             )
         }
         NodeExpectation::Command(x) => {
-            let axis = x.axis.axis();
+            let axis = x.axis;
             let expected = format!(
                 "{} = {} ± {}",
                 axis.name(),
@@ -129,7 +112,7 @@ fn judge_one(
             })
         }
         NodeExpectation::CommandWithin(x) => {
-            let axis = x.axis.axis();
+            let axis = x.axis;
             let expected = format!(
                 "{} within [{}, {}]",
                 axis.name(),
@@ -153,7 +136,7 @@ fn judge_one(
             })
         }
         NodeExpectation::Mode(x) => {
-            let want = wanted_mode(x.is);
+            let want = x.is;
             every(
                 window(records, &x.when),
                 format!("mode {}", want.name()),

@@ -104,19 +104,12 @@ fn build_subject(spec: &NodeTestSpec, c: &mut Checker) -> Option<Subject> {
         (Some(node), None) => c.field("node", |c| {
             let mut b = TaskBuilder::new(c, None);
             let node = Builder::<TaskVocabulary>::node(&mut b, &[], node);
-            let store = b.store();
-            let flow = b.finish_flow();
-            node.map(|n| match flow.names.is_empty() {
-                true => Subject::Node(n),
-                false => Subject::Node(Box::new(deft_framework::store::StoreScope::new(
-                    n, store, flow.names,
-                ))),
-            })
+            b.finish(node).map(Subject::Node)
         }),
         (None, Some(event)) => c.field("event", |c| {
             let mut b = TaskBuilder::new(c, None);
             let detector = Builder::<TaskVocabulary>::detector(&mut b, &[], event);
-            b.finish_flow();
+            b.finish(None);
             detector.map(Subject::Event)
         }),
         (Some(_), Some(_)) => {
@@ -136,110 +129,110 @@ fn build_subject(spec: &NodeTestSpec, c: &mut Checker) -> Option<Subject> {
     }
 }
 
+/// What an expectation is about.
+enum About<'e> {
+    /// The node under test (status, command, mode).
+    Node,
+    /// An event: the one under test, or (for a node) the named kind it raises.
+    Event(&'e Option<String>),
+    /// A value the node stored.
+    Stored(&'e str),
+}
+
 /// What cannot be expected of the subject: an axis the node cannot command, an event
-/// expectation of a node or a node expectation of an event, a window both `at` and
-/// `from`/`until`. Each at its expectation.
+/// expectation of a node that names no event (or of an event that names one), a node
+/// expectation of an event, a stored name the node does not store, a window both `at`
+/// and `from`/`until` or ending before it starts. Each at its expectation.
 fn check_expectations(spec: &NodeTestSpec, subject: &Subject, c: &mut Checker) {
-    let axes = match subject {
-        Subject::Node(n) => Some(n.needs().axes),
-        Subject::Event(_) => None,
-    };
+    let events: Vec<&str> = EventSpec::docs().iter().map(|d| d.name).collect();
     for (i, e) in spec.expect.iter().enumerate() {
         let at = |field: &'static str| vec![Seg::Field("expect"), Seg::Index(i), Seg::Field(field)];
         let here = vec![Seg::Field("expect"), Seg::Index(i)];
-        let named_event = match e {
-            NodeExpectation::Fires(x) => Some(&x.event),
-            NodeExpectation::Quiet(x) => Some(&x.event),
-            _ => None,
+        let (about, axis, window) = match e {
+            NodeExpectation::Status(x) => (About::Node, None, Some(&x.when)),
+            NodeExpectation::Command(x) => (About::Node, Some(x.axis), Some(&x.when)),
+            NodeExpectation::CommandWithin(x) => (About::Node, Some(x.axis), Some(&x.when)),
+            NodeExpectation::SpeedBelow(x) => (About::Node, None, Some(&x.when)),
+            NodeExpectation::Mode(x) => (About::Node, None, Some(&x.when)),
+            NodeExpectation::Fires(x) => (About::Event(&x.event), None, Some(&x.when)),
+            NodeExpectation::Quiet(x) => (About::Event(&x.event), None, Some(&x.when)),
+            NodeExpectation::Stored(x) => (About::Stored(&x.name), None, None),
         };
-        if let Some(named) = named_event {
-            let names: Vec<&str> = EventSpec::docs().iter().map(|d| d.name).collect();
-            match (named, axes) {
-                (None, Some(_)) => c.report(
-                    FormError::new(
-                        "for a node under test, name the event: `Fires(event: \"Contact\", ...)`",
-                    )
-                    .at(&here),
-                ),
-                (Some(_), None) => c.report(
-                    FormError::new("the event under test is the one checked: leave `event` out")
-                        .at(&at("event")),
-                ),
-                (Some(name), Some(_)) if !names.contains(&name.as_str()) => {
-                    let mut err =
-                        FormError::new(format!("unknown event `{name}`")).at(&at("event"));
-                    err.help = crate::source::did_you_mean(name, &names);
-                    c.report(err);
-                }
-                _ => {}
-            }
-        }
-        let (axis, for_event, window) = match e {
-            NodeExpectation::Status(x) => (None, false, &x.when),
-            NodeExpectation::Command(x) => (Some(x.axis), false, &x.when),
-            NodeExpectation::CommandWithin(x) => (Some(x.axis), false, &x.when),
-            NodeExpectation::SpeedBelow(x) => (None, false, &x.when),
-            NodeExpectation::Mode(x) => (None, false, &x.when),
-            NodeExpectation::Fires(x) => (None, x.event.is_none(), &x.when),
-            NodeExpectation::Quiet(x) => (None, x.event.is_none(), &x.when),
-            NodeExpectation::Stored(x) => {
-                let names: Vec<String> = match subject {
-                    Subject::Node(n) => n.stored().into_iter().map(|(name, _)| name).collect(),
-                    Subject::Event(_) => Vec::new(),
-                };
-                if !names.contains(&x.name) {
-                    let list: Vec<&str> = names.iter().map(String::as_str).collect();
-                    let mut e =
-                        FormError::new(format!("the node stores nothing under `{}`", x.name))
-                            .at(&at("name"));
-                    e.help = crate::source::did_you_mean(&x.name, &list);
-                    c.report(e);
-                }
-                continue;
-            }
-        };
-        match (axes, for_event) {
-            (Some(_), true) => {} // reported above: a node's Fires names its event
-            (None, false) => c.report(
+        match (about, subject) {
+            (About::Node, Subject::Event(_)) => c.report(
                 FormError::new("this expectation is about a node; this test has an `event` (use `Fires` or `Quiet`)")
                     .at(&here),
             ),
+            (About::Event(None), Subject::Node(_)) => c.report(
+                FormError::new(
+                    "for a node under test, name the event: `Fires(event: \"Contact\", ...)`",
+                )
+                .at(&here),
+            ),
+            (About::Event(Some(_)), Subject::Event(_)) => c.report(
+                FormError::new("the event under test is the one checked: leave `event` out")
+                    .at(&at("event")),
+            ),
+            (About::Event(Some(name)), Subject::Node(_)) if !events.contains(&name.as_str()) => {
+                let mut err = FormError::new(format!("unknown event `{name}`")).at(&at("event"));
+                err.help = crate::source::did_you_mean(name, &events);
+                c.report(err);
+            }
+            (About::Stored(name), _) => {
+                let stored: Vec<String> = match subject {
+                    Subject::Node(n) => n.stored().into_iter().map(|(name, _)| name).collect(),
+                    Subject::Event(_) => Vec::new(),
+                };
+                if !stored.iter().any(|s| s == name) {
+                    let list: Vec<&str> = stored.iter().map(String::as_str).collect();
+                    let mut err =
+                        FormError::new(format!("the node stores nothing under `{name}`")).at(&at("name"));
+                    err.help = crate::source::did_you_mean(name, &list);
+                    c.report(err);
+                }
+            }
             _ => {}
         }
-        if let (Some(axes), Some(axis)) = (axes, axis)
-            && !axes.contains(axis.axis())
-        {
-            c.report(
-                FormError::new(format!(
-                    "the node commands {}, not `{}`: this expectation could never fail",
-                    if axes.names().is_empty() {
-                        "no axis".to_owned()
-                    } else {
-                        axes.names()
-                    },
-                    axis.axis().name()
-                ))
-                .at(&at("axis")),
-            );
+        if let (Subject::Node(n), Some(axis)) = (subject, axis) {
+            let axes = n.needs().axes;
+            if !axes.contains(axis) {
+                let drives = if axes.names().is_empty() {
+                    "no axis".to_owned()
+                } else {
+                    axes.names()
+                };
+                c.report(
+                    FormError::new(format!(
+                        "the node commands {drives}, not `{}`: this expectation could never fail",
+                        axis.name()
+                    ))
+                    .at(&at("axis")),
+                );
+            }
         }
-        if window.at.is_some() && (window.from.is_some() || window.until.is_some()) {
-            c.report(
-                FormError::new(
-                    "a window is one instant (`at`) or a span (`from`, `until`), not both",
-                )
-                .at(&[Seg::Field("expect"), Seg::Index(i), Seg::Field("when")]),
-            );
+        if let Some(w) = window {
+            check_window(w, &at("when"), c);
         }
-        if let (Some(from), Some(until)) = (window.from, window.until)
-            && until < from
-        {
-            c.report(
-                FormError::new(format!(
-                    "the window ends ({until} s) before it starts ({from} s)"
-                ))
-                .at(&[Seg::Field("expect"), Seg::Index(i), Seg::Field("when")]),
-            );
-        }
+    }
+}
+
+/// A window is one instant or a span that does not end before it starts.
+fn check_window(w: &WindowSpec, at: &[Seg], c: &mut Checker) {
+    if w.at.is_some() && (w.from.is_some() || w.until.is_some()) {
+        c.report(
+            FormError::new("a window is one instant (`at`) or a span (`from`, `until`), not both")
+                .at(at),
+        );
+    }
+    if let (Some(from), Some(until)) = (w.from, w.until)
+        && until < from
+    {
+        c.report(
+            FormError::new(format!(
+                "the window ends ({until} s) before it starts ({from} s)"
+            ))
+            .at(at),
+        );
     }
 }
 
@@ -275,7 +268,7 @@ pub fn run(test: &mut LoadedNodeTest) -> Vec<TickRecord> {
                 let t_s = deft_framework::nanos_to_seconds(now_ns);
                 let node = (test.spec.node_status.iter())
                     .rfind(|(from, _)| *from <= t_s + 1e-9)
-                    .map_or(Status::Running, |(_, s)| judge::wanted_status(*s));
+                    .map_or(Status::Running, |&(_, s)| s);
                 (Status::Running, detector.detect(&ctx, node))
             }
         };

@@ -102,14 +102,9 @@ fn write(
     sigma: f64,
     noise: &mut NoiseSource,
 ) {
-    let mut v = |s: &SignalSpec| {
-        s.at(t_s)
-            + if sigma > 0.0 {
-                noise.gaussian(sigma)
-            } else {
-                0.0
-            }
-    };
+    // Every value draws its noise (zero when `sigma` is), so each channel's stream is the
+    // same whatever its noise level.
+    let mut v = |s: &SignalSpec| s.at(t_s) + noise.gaussian(sigma);
     match spec {
         ChannelSpec::FingerForce(c) => {
             p.fingers[usize::from(c.finger)].contact_force_n = stamp(v(&c.force), now_ns);
@@ -159,12 +154,7 @@ fn write(
             for i in 0..TACTILE_ROWS {
                 for j in 0..TACTILE_COLS {
                     let pa = c.pressure_pa[i][j] * scale;
-                    frame.pressure_pa[i][j] = pa
-                        + if sigma > 0.0 {
-                            noise.gaussian(sigma)
-                        } else {
-                            0.0
-                        };
+                    frame.pressure_pa[i][j] = pa + noise.gaussian(sigma);
                 }
             }
             p.fingers[usize::from(c.finger)].tactile = stamp(frame, now_ns);
@@ -192,12 +182,7 @@ fn write(
             };
             for row in &mut frame.pressure_pa {
                 for pa in row.iter_mut() {
-                    *pa = *pa * scale
-                        + if sigma > 0.0 {
-                            noise.gaussian(sigma)
-                        } else {
-                            0.0
-                        };
+                    *pa = *pa * scale + noise.gaussian(sigma);
                 }
             }
             p.fingers[usize::from(c.finger)].tactile = stamp(frame, now_ns);

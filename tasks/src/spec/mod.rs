@@ -14,11 +14,11 @@ pub use expect::{
     RestWindowSpec, SaturationSpec, SignalWindowSpec, SlipLeadSpec, StripPeakSpec, ThesisRowSpec,
 };
 pub use node_test::{
-    AxisName, ChannelSpec, CommandExpectation, CommandWithinExpectation, FingerForceChannel,
-    FiresExpectation, ModeExpectation, ModeName, NodeExpectation, NodeTestSpec, QuietExpectation,
-    RampSpec, SamplingSpec, SignalSpec, SpeedBelowExpectation, StatusExpectation, StatusName,
-    StepSpec, StoredExpectation, StripsChannel, TactileChannel, TactileContactChannel,
-    TipWrenchChannel, ToolChannel, WindowSpec, WristChannel,
+    ChannelSpec, CommandExpectation, CommandWithinExpectation, FingerForceChannel,
+    FiresExpectation, ModeExpectation, NodeExpectation, NodeTestSpec, QuietExpectation, RampSpec,
+    SamplingSpec, SignalSpec, SpeedBelowExpectation, StatusExpectation, StepSpec,
+    StoredExpectation, StripsChannel, TactileChannel, TactileContactChannel, TipWrenchChannel,
+    ToolChannel, WindowSpec, WristChannel,
 };
 pub use scenario::{ScenarioSpec, TaskSource};
 pub use task::TaskSpec;

@@ -4,7 +4,9 @@
 
 use deft_framework::form::check::{index_below, non_empty, non_negative, positive};
 use deft_framework::form::{FormError, FormValue};
-use deft_framework::{N_FINGERS, N_STRESS_STRIPS, TACTILE_COLS, TACTILE_ROWS};
+use deft_framework::{
+    Axis, ModeKind, N_FINGERS, N_STRESS_STRIPS, Status, TACTILE_COLS, TACTILE_ROWS,
+};
 use serde::Deserialize;
 
 use super::{EventSpec, NodeSpec};
@@ -39,7 +41,7 @@ deft_framework::form! {
         /// For an event test: what the phase's node reports over time, as
         /// `(from time, status)` changes (`Running` before the first); `Done` and
         /// `Failed` read it.
-        node_status: Vec<(f64, StatusName)> = Vec::new(),
+        node_status: Vec<(f64, Status)> = Vec::new(),
         /// What the node or event must do.
         expect: Vec<NodeExpectation>,
     }
@@ -330,72 +332,6 @@ deft_framework::form_enum! {
     }
 }
 
-/// An axis of the command, as traces name it.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
-#[serde(rename = "axis", rename_all = "lowercase")]
-pub enum AxisName {
-    /// Tool-frame x velocity, m/s.
-    Vx,
-    /// Tool-frame y velocity (the jaw axis), m/s.
-    Vy,
-    /// Tool-frame z velocity, m/s.
-    Vz,
-    /// Angular velocity about tool x, rad/s.
-    Wx,
-    /// About tool y, rad/s.
-    Wy,
-    /// About tool z, rad/s.
-    Wz,
-    /// Jaw opening rate, m/s (positive opens).
-    Grip,
-}
-
-deft_framework::form_value!(AxisName => "vx | vy | vz | wx | wy | wz | grip");
-
-impl AxisName {
-    /// The framework's axis.
-    pub fn axis(self) -> deft_framework::Axis {
-        use deft_framework::Axis;
-        match self {
-            AxisName::Vx => Axis::Vx,
-            AxisName::Vy => Axis::Vy,
-            AxisName::Vz => Axis::Vz,
-            AxisName::Wx => Axis::Wx,
-            AxisName::Wy => Axis::Wy,
-            AxisName::Wz => Axis::Wz,
-            AxisName::Grip => Axis::Grip,
-        }
-    }
-}
-
-/// A node's status, as a test names it.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
-#[serde(rename = "status")]
-pub enum StatusName {
-    /// Still working.
-    Running,
-    /// Goal met.
-    Done,
-    /// Cannot reach its goal.
-    Failed,
-}
-
-deft_framework::form_value!(StatusName => "Running | Done | Failed");
-
-/// A control mode kind, as a test names it.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
-#[serde(rename = "mode")]
-pub enum ModeName {
-    /// Tool-frame velocity.
-    Velocity,
-    /// Force float (§4.3.2).
-    ForceFloat,
-    /// Object stiffness (§5.2).
-    ObjectStiffness,
-}
-
-deft_framework::form_value!(ModeName => "Velocity | ForceFloat | ObjectStiffness");
-
 deft_framework::form! {
     /// When an expectation is checked: at the first tick at or after `at`, or at every
     /// tick from `from` to `until` (either end open); with neither, every tick.
@@ -414,7 +350,7 @@ deft_framework::form! {
     /// The node reports this status.
     StatusExpectation as "Status" {
         /// The status.
-        is: StatusName,
+        is: Status,
         /// When.
         when: WindowSpec = WindowSpec::default(),
     }
@@ -424,7 +360,7 @@ deft_framework::form! {
     /// The command the node's effort solves to, on one axis, is `value` ± `tolerance`.
     CommandExpectation as "Command" {
         /// The axis.
-        axis: AxisName,
+        axis: Axis,
         /// Expected value, the axis's unit.
         value: f64,
         /// Allowed deviation either way.
@@ -440,7 +376,7 @@ deft_framework::form! {
     /// never opens is `CommandWithin(axis: grip, max: 0.0)`).
     CommandWithinExpectation as "CommandWithin" {
         /// The axis.
-        axis: AxisName,
+        axis: Axis,
         /// Lowest allowed.
         min: f64 = f64::NEG_INFINITY,
         /// Highest allowed.
@@ -465,7 +401,7 @@ deft_framework::form! {
     /// The node requests this control mode (`Velocity`: requests none).
     ModeExpectation as "Mode" {
         /// The mode.
-        is: ModeName,
+        is: ModeKind,
         /// When.
         when: WindowSpec = WindowSpec::default(),
     }

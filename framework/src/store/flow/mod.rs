@@ -69,7 +69,6 @@ pub struct Edge {
 /// One node or detector of the tree, as the flow sees it.
 #[derive(Debug, Default)]
 struct FlowNode {
-    name: &'static str,
     children: Vec<usize>,
     reads: Vec<usize>,
     writes: SlotSet,
@@ -146,14 +145,11 @@ impl FlowRecorder {
         &self.store
     }
 
-    /// Starts recording a new child of the current node (a node or a detector called
-    /// `name`); returns what to pass to [`leave`](Self::leave) when it is built.
-    pub fn enter(&mut self, name: &'static str) -> usize {
+    /// Starts recording a new child of the current node (a node or a detector); returns
+    /// what to pass to [`leave`](Self::leave) when it is built.
+    pub fn enter(&mut self) -> usize {
         let id = self.nodes.len();
-        self.nodes.push(FlowNode {
-            name,
-            ..FlowNode::default()
-        });
+        self.nodes.push(FlowNode::default());
         self.nodes[self.current].children.push(id);
         std::mem::replace(&mut self.current, id)
     }
@@ -310,12 +306,6 @@ impl FlowRecorder {
                 Some(_) => {}
             }
         }
-    }
-
-    /// The names of the nodes recorded, depth first (for tests).
-    #[doc(hidden)]
-    pub fn node_names(&self) -> Vec<&'static str> {
-        self.nodes.iter().map(|n| n.name).collect()
     }
 }
 

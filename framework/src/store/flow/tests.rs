@@ -10,8 +10,8 @@ fn no_help(_: &str, _: &[&str]) -> Option<String> {
 }
 
 /// A leaf that writes `w` and reads `r` (either may be empty).
-fn leaf(f: &mut FlowRecorder, name: &'static str, w: &str, r: &str) {
-    let parent = f.enter(name);
+fn leaf(f: &mut FlowRecorder, w: &str, r: &str) {
+    let parent = f.enter();
     if !w.is_empty() {
         f.write(&[Seg::Field("into")], w, FORCE).unwrap();
     }
@@ -34,16 +34,11 @@ fn a_detector_with_into_stores_on_the_edge_it_fires() {
     // Phases: wait --(ForceAbove into "f")--> hold (reads "f"); wait --(After)--> hold.
     let build = |second_edge_writes: bool| {
         let mut f = FlowRecorder::new();
-        let phases = f.enter("Phases");
-        leaf(&mut f, "Wait", "", "");
-        leaf(&mut f, "ForceAbove", "f", "");
-        leaf(
-            &mut f,
-            "After",
-            if second_edge_writes { "f" } else { "" },
-            "",
-        );
-        leaf(&mut f, "Hold", "", "f");
+        let phases = f.enter();
+        leaf(&mut f, "", ""); // 0: wait's node
+        leaf(&mut f, "f", ""); // 1: ForceAbove(into: "f")
+        leaf(&mut f, if second_edge_writes { "f" } else { "" }, ""); // 2: After
+        leaf(&mut f, "", "f"); // 3: hold's node
         let edge = |detector, target| Edge { detector, target };
         f.sequence(Sequencing::Phases(PhaseFlow {
             names: vec!["wait".into(), "hold".into()],
@@ -72,19 +67,19 @@ fn a_detector_with_into_stores_on_the_edge_it_fires() {
 #[test]
 fn serial_children_see_earlier_writes_and_fallbacks_only_common_ones() {
     let mut f = FlowRecorder::new();
-    let serial = f.enter("Serial");
+    let serial = f.enter();
     f.sequence(Sequencing::InOrder);
-    let fallback = f.enter("Fallback");
+    let fallback = f.enter();
     f.sequence(Sequencing::Alternatives);
-    leaf(&mut f, "A", "both", "");
-    let b = f.enter("Serial");
+    leaf(&mut f, "both", "");
+    let b = f.enter();
     f.sequence(Sequencing::InOrder);
-    leaf(&mut f, "B", "both", "");
-    leaf(&mut f, "B2", "one", "");
+    leaf(&mut f, "both", "");
+    leaf(&mut f, "one", "");
     f.leave(b);
     f.leave(fallback);
-    leaf(&mut f, "ReadsBoth", "", "both");
-    leaf(&mut f, "ReadsOne", "", "one");
+    leaf(&mut f, "", "both");
+    leaf(&mut f, "", "one");
     f.leave(serial);
     let found = errors(f);
     assert_eq!(found.len(), 1, "{found:?}");
@@ -97,7 +92,7 @@ fn serial_children_see_earlier_writes_and_fallbacks_only_common_ones() {
 #[test]
 fn two_types_for_one_name_are_an_error_at_the_second_writer() {
     let mut f = FlowRecorder::new();
-    let parent = f.enter("Serial");
+    let parent = f.enter();
     f.write(&[Seg::Index(0)], "x", FORCE).unwrap();
     f.write(&[Seg::Index(1)], "x", ValueType::Angle).unwrap();
     f.read(&[Seg::Index(2)], "x", FORCE).unwrap();
