@@ -79,15 +79,20 @@ impl ModeSet {
     }
 }
 
-/// Where the fingers hold the object, as the controller believes (§5.2): the grasp model
-/// the object-stiffness controller uses to map object forces to finger forces. It is
-/// supplied by the task, so a wrong model gives the real kinematic errors of §5.4.3.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+/// Where the fingers hold the object, as the object-stiffness controller believes (§5.2,
+/// §5.4): a parallel-sided object touched by each fingertip at a contact angle on the
+/// tip. The task supplies it, so a wrong model gives the real kinematic errors of §5.4.3.
+///
+/// The angle is θ of [`crate::ContactPoint`]: measured on the fingertip from its θ = 0
+/// line (the line pointing at the other finger), positive towards +θ. With the planar
+/// hand's conventions a parallel-sided object at yaw ξ is touched at θ = ξ by both
+/// fingers, so the controller estimates the object's yaw as the mean of the two angles
+/// and its origin as the midpoint of the two contact points. `[0, 0]` is what a hand
+/// without touch must assume (the thesis's ξ = φ = 0).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct GraspModel {
-    /// Contact point of finger 0 in the object frame, m.
-    pub contact_0_in_object_m: Vector2<f64>,
-    /// Contact point of finger 1 in the object frame, m.
-    pub contact_1_in_object_m: Vector2<f64>,
+    /// Per finger, the contact's angle θ on the fingertip, rad.
+    pub contact_angle_rad: [f64; 2],
 }
 
 /// Parameters of Cartesian object stiffness control (§5.2, eq 5.1–5.5), planar.
@@ -97,7 +102,8 @@ pub struct ObjectStiffness {
     pub stiffness: Vector3<f64>,
     /// Damping `bx` (N·s/m), `by` (N·s/m), `bθ` (N·m·s/rad).
     pub damping: Vector3<f64>,
-    /// Centre of compliance in the object frame, m.
+    /// Centre of compliance in the object frame (origin midway between the contacts,
+    /// x along the object's sides, y towards finger 0), m.
     pub centre_of_compliance_m: Vector2<f64>,
     /// Internal (squeeze) force between the fingers, N.
     pub grasp_force_n: f64,

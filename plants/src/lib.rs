@@ -4,6 +4,7 @@
 //!   plants' and their sensors' config validators (crate-private).
 //! - `form_time`: a scenario file's rates and durations as nanoseconds, with errors at
 //!   the field (crate-private).
+//! - [`hand`]: the planar two-fingered hand of chapter 5 and its world.
 //! - [`integrator`]: the tool frame as a velocity integrator with a parallel-jaw grip
 //!   and a rigid box, for the framework's tests and first examples.
 //! - [`geometry`]: the one place where nalgebra types cross into parry's.
@@ -18,6 +19,7 @@
 pub(crate) mod config_check;
 pub(crate) mod form_time;
 pub mod geometry;
+pub mod hand;
 pub mod integrator;
 pub mod noise;
 pub mod rig;

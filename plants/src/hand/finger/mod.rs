@@ -1,0 +1,1 @@
+//! The fingers of the planar hand (see [`super`] for the frames).

@@ -1,0 +1,1 @@
+//! The planar hand's world (see [`super`] for the frames).
