@@ -107,6 +107,8 @@ pub struct ObjectStiffness {
     pub centre_of_compliance_m: Vector2<f64>,
     /// Internal (squeeze) force between the fingers, N.
     pub grasp_force_n: f64,
+    /// The object's weight, fed forward (upwards) so the stiffness does not carry it, N.
+    pub object_weight_n: f64,
     /// The grasp model the controller uses.
     pub grasp_model: GraspModel,
 }

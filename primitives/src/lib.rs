@@ -7,6 +7,8 @@
 //! - [`grasp`]: the force-feedback grasp primitives of §4.2.2 (eq 4.3–4.5) on the
 //!   fingers' normal-force channel.
 //! - [`detect`]: contact, break-of-contact and slip detectors (§2.3–2.4).
+//! - [`stiffness`]: hold, move, rotate and release a grasped object under Cartesian
+//!   object stiffness control (§5.2).
 //! - [`measure`]: nodes that store what they measure for later nodes (`into:`).
 //!
 //! Every primitive and detector declares its file form (`MoveToForm as "MoveTo"`, …,
@@ -21,6 +23,7 @@ pub mod grasp;
 pub mod measure;
 pub mod motion;
 pub mod perception;
+pub mod stiffness;
 
 #[cfg(test)]
 mod form_testing;
@@ -31,3 +34,7 @@ pub use grasp::{
 };
 pub use measure::{LineYaw, LineYawForm, Measurand, Measure, MeasureForm};
 pub use motion::{MoveTo, MoveToForm, StayOnLine, StayOnLineForm, TurnTo, TurnToForm};
+pub use stiffness::{
+    HoldObject, HoldObjectForm, MoveObject, MoveObjectForm, Release, ReleaseForm, RotateObjectTo,
+    RotateObjectToForm, StiffnessForm,
+};

@@ -290,6 +290,15 @@ pub fn sections() -> Vec<Section> {
             items: NodeSpec::docs(),
         },
         Section {
+            title: "Node parts",
+            intro: "Values nodes take: the object-stiffness primitives' `stiffness:` and its `model:`.",
+            items: [
+                vec![<deft_primitives::StiffnessForm as Documented>::DOC],
+                deft_primitives::stiffness::GraspModelForm::docs(),
+            ]
+            .concat(),
+        },
+        Section {
             title: "Events",
             intro: "The first element of a transition `(event, target)` in `on:` and `guards:`.",
             items: EventSpec::docs(),

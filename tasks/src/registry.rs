@@ -34,6 +34,10 @@ node_vocabulary! {
         IncreaseGraspForce(prim::IncreaseGraspForceForm),
         Measure(prim::MeasureForm),
         LineYaw(prim::LineYawForm),
+        HoldObject(prim::HoldObjectForm),
+        MoveObject(prim::MoveObjectForm),
+        RotateObjectTo(prim::RotateObjectToForm),
+        Release(prim::ReleaseForm),
     }
 }
 
