@@ -78,7 +78,7 @@ impl Node for Release {
 mod tests {
     use super::*;
     use crate::form_testing::read;
-    use deft_framework::{Harness, Percepts};
+    use deft_framework::Harness;
 
     #[test]
     fn opens_by_the_opening_in_velocity_mode_then_is_done() {
