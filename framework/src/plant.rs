@@ -84,13 +84,23 @@ pub struct GroundTruth {
     /// Per finger, where the object touches it (`None` out of contact, or when the plant
     /// does not model contact location).
     pub contact_point: [Option<ContactPoint>; N_FINGERS],
+    /// Net force the fixed surroundings (table, slot, frame) apply to the object, base
+    /// frame, N: e.g. the insertion force of a peg in a slot.
+    pub environment_force_n: Vector3<f64>,
+    /// What the force sensor of a probe pushing the object reads (the force the probe
+    /// applies to the object), base frame, N; `None` without a probe.
+    pub probe_force_n: Option<Vector3<f64>>,
+    /// The object's pose as an external tracker measures it (an optical tracker's
+    /// noisy view of the truth), base frame; `None` without a tracker.
+    pub tracked_object_pose_in_base: Option<Isometry3<f64>>,
 }
 
 impl GroundTruth {
     /// Every trace column of the truth, in the trace's order: the object's pose (x, y, z
     /// and yaw, base frame, m and rad), the net force and torque on it (N, N·m), and per
     /// finger the true normal force, the contact centre's distance along the surface
-    /// from θ = 0 (m) and the shear force (N); NaN where there is nothing.
+    /// from θ = 0 (m) and the shear force (N); the surroundings' force on the object, the
+    /// probe's force and the tracked pose (x, y, yaw); NaN where there is nothing.
     pub fn columns(&self, out: &mut dyn FnMut(Column, f64)) {
         let (position, yaw) = self
             .object_pose_in_base
@@ -124,6 +134,27 @@ impl GroundTruth {
             let shear = contact.map_or(f64::NAN, |c| c.tangential_force_n);
             out(Column::finger("true_", i, "shear"), shear);
         }
+        for (name, x) in ["env_fx", "env_fy", "env_fz"]
+            .into_iter()
+            .zip(self.environment_force_n.iter())
+        {
+            out(Column::named(name), *x);
+        }
+        let probe = self.probe_force_n.unwrap_or(Vector3::repeat(f64::NAN));
+        for (name, x) in ["probe_fx", "probe_fy", "probe_fz"]
+            .into_iter()
+            .zip(probe.iter())
+        {
+            out(Column::named(name), *x);
+        }
+        let (tracked, tracked_yaw) = self
+            .tracked_object_pose_in_base
+            .map_or((Vector3::repeat(f64::NAN), f64::NAN), |pose| {
+                (pose.translation.vector, pose.rotation.euler_angles().2)
+            });
+        out(Column::named("tracked_x"), tracked.x);
+        out(Column::named("tracked_y"), tracked.y);
+        out(Column::named("tracked_yaw"), tracked_yaw);
     }
 }
 
@@ -135,6 +166,9 @@ impl Default for GroundTruth {
             force_on_object_n: Vector3::zeros(),
             torque_on_object_nm: Vector3::zeros(),
             contact_point: [None; N_FINGERS],
+            environment_force_n: Vector3::zeros(),
+            probe_force_n: None,
+            tracked_object_pose_in_base: None,
         }
     }
 }

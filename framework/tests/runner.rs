@@ -450,6 +450,15 @@ fn the_trace_header_names_every_channel() {
         "finger1_accel",
         "true_finger1_arc",
         "true_finger1_shear",
+        "env_fx",
+        "env_fy",
+        "env_fz",
+        "probe_fx",
+        "probe_fy",
+        "probe_fz",
+        "tracked_x",
+        "tracked_y",
+        "tracked_yaw",
     ]
     .map(String::from)
     .to_vec();

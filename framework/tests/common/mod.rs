@@ -340,6 +340,7 @@ impl Plant for NoisyIntegrator {
             force_on_object_n: Vector3::zeros(),
             torque_on_object_nm: Vector3::zeros(),
             contact_point: [None; N_FINGERS],
+            ..GroundTruth::default()
         }
     }
 

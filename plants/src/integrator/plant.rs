@@ -236,6 +236,7 @@ impl Plant for IntegratorPlant {
             torque_on_object_nm: torque_nm,
             // Flat pads have no fingertip surface to locate a contact on.
             contact_point: [None; N_FINGERS],
+            ..GroundTruth::default()
         }
     }
 
