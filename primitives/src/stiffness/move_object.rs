@@ -99,7 +99,8 @@ impl Node for MoveObject {
         let v = self.velocity.map(|c| c * fraction);
         push_stiffness(effort, &self.form.stiffness, &self.touched, v);
         self.elapsed_s += period_s;
-        Status::done_if(left_s <= 0.0)
+        // A nanosecond short has arrived: summing the periods rounds.
+        Status::done_if(left_s <= 1e-9)
     }
 }
 
