@@ -161,6 +161,21 @@ pub fn metrics() -> Vec<ItemDoc> {
         SlipLeadSpec::DOC,
         StripPeakSpec::DOC,
         LocalizationSpec::DOC,
+        ProbeLoopSpec::DOC,
+        ItemDoc {
+            name: "PeakEnvironmentForce",
+            syntax: Some("PeakEnvironmentForce(after: 0.0)"),
+            doc: "Peak magnitude of the force the surroundings (table, slot) put on the \
+                  object after `after` s, N (a peg's insertion force, Fig 5.16-5.17).",
+            ..PeakAfterSpec::DOC
+        },
+        ItemDoc {
+            name: "PeakObjectYaw",
+            syntax: Some("PeakObjectYaw(after: 0.0)"),
+            doc: "Peak |yaw| of the object after `after` s, degrees (a peg tipped by the \
+                  first finger to touch it, Fig 5.12).",
+            ..PeakAfterSpec::DOC
+        },
         ItemDoc::positional(
             "Ratio",
             "Ratio(metric, metric)",
@@ -234,6 +249,12 @@ pub fn metric_words() -> Vec<ItemDoc> {
             "Ics",
             "Ics",
             "Localisation: intrinsic contact sensing from the fingertip force/torque (eq 3.7).",
+        ),
+        ItemDoc::positional(
+            "Stiffness | DeadBandStiffness | Friction",
+            "loop quantity",
+            "Of a probe's force-displacement loop: the slope beyond the friction dead band, \
+             the slope inside it (N/m), or half the loop's width (N).",
         ),
         ItemDoc::positional(
             "Rms | Peak",

@@ -10,7 +10,7 @@ use serde::Serialize;
 use crate::format::number;
 use crate::measure::localization::{self, Window};
 use crate::measure::signals::{self, Channel};
-use crate::measure::slip;
+use crate::measure::{slip, stiffness, time_s};
 use crate::scenario::LoadedScenario;
 use crate::spec::{BandSpec, Expectation, MetricSpec};
 
@@ -189,8 +189,31 @@ pub fn metric(m: &MetricSpec, metrics: &Metrics, trace: &Trace) -> f64 {
             };
             localization::error_m(rows, s.method, s.statistic, window)
         }
+        MetricSpec::ProbeLoop(s) => stiffness::probe_loop(rows, s.quantity, s.after),
+        MetricSpec::PeakEnvironmentForce(w) => {
+            peak_after(rows, w.after, |r| r.truth.environment_force_n.norm())
+        }
+        MetricSpec::PeakObjectYaw(w) => peak_after(rows, w.after, |r| {
+            r.truth
+                .object_pose_in_base
+                .map_or(f64::NAN, |p| p.rotation.euler_angles().2.to_degrees().abs())
+        }),
         MetricSpec::Ratio(a, b) => metric(a, metrics, trace) / metric(b, metrics, trace),
     }
+}
+
+/// The largest finite `value` of the rows from `after_s` on (NaN if none).
+fn peak_after(
+    rows: &[deft_framework::TraceRow],
+    after_s: f64,
+    value: impl Fn(&deft_framework::TraceRow) -> f64,
+) -> f64 {
+    rows.iter()
+        .filter(|r| time_s(r) >= after_s)
+        .map(value)
+        .filter(|v| v.is_finite())
+        .reduce(f64::max)
+        .unwrap_or(f64::NAN)
 }
 
 fn judge(e: &Expectation, outcome: Outcome, m: &Metrics, trace: &Trace) -> ExpectationResult {

@@ -1,12 +1,14 @@
 //! Quantities measured from a run's trace for the experiments of §2 and §3: sensor
 //! signals in free motion and in contact, the force at the moment an event fired,
-//! incipient-slip lead times, and localisation errors of the array algorithms and ICS.
+//! incipient-slip lead times, and localisation errors of the array algorithms and ICS;
+//! and for §5, the force–displacement loop of a probe on a held object.
 //! Each works on what the run recorded (percepts and ground truth per tick), so the
 //! numbers come out of the simulation, not out of the metric.
 
 pub mod localization;
 pub mod signals;
 pub mod slip;
+pub mod stiffness;
 
 use deft_framework::{TraceRow, nanos_to_seconds};
 

@@ -7,6 +7,7 @@ use serde::{Deserialize, Deserializer};
 use super::EventKindName;
 use crate::measure::localization::{Method, Statistic};
 use crate::measure::signals::Channel;
+use crate::measure::stiffness::LoopQuantity;
 
 /// One expectation about a run's outcome or metrics.
 #[derive(Clone, Debug, PartialEq, Deserialize)]
@@ -101,8 +102,38 @@ pub enum MetricSpec {
     StripPeak(StripPeakSpec),
     /// See [`LocalizationSpec`].
     LocalizationError(LocalizationSpec),
+    /// See [`ProbeLoopSpec`].
+    ProbeLoop(ProbeLoopSpec),
+    /// Peak magnitude of the force the surroundings (table, slot) put on the object, N
+    /// (the insertion force of a peg, Fig 5.16–5.17), after `after` seconds.
+    PeakEnvironmentForce(PeakAfterSpec),
+    /// Peak |yaw| of the object after `after` seconds, degrees (a peg tipped by the
+    /// first finger to touch it, Fig 5.12).
+    PeakObjectYaw(PeakAfterSpec),
     /// One metric over another: `Ratio(SignalToNoise(...), SignalToNoise(...))`.
     Ratio(Box<MetricSpec>, Box<MetricSpec>),
+}
+
+deft_framework::form! {
+    /// A number of the force–displacement loop a probe draws on a held object (§5.3.2,
+    /// Fig 5.4): `Stiffness` beyond the friction dead band and `DeadBandStiffness`
+    /// inside it (N/m), or the `Friction` that makes the loop (N, half its width).
+    ProbeLoopSpec as "ProbeLoop" {
+        /// `Stiffness`, `DeadBandStiffness` or `Friction`.
+        quantity: LoopQuantity,
+        /// Start of the window, s (after the grasp has settled).
+        #[check(non_negative)]
+        after: f64 = 0.0,
+    }
+}
+
+deft_framework::form! {
+    /// A window that starts `after` seconds into the run.
+    PeakAfterSpec as "PeakAfter" {
+        /// Start of the window, s.
+        #[check(non_negative)]
+        after: f64 = 0.0,
+    }
 }
 
 deft_framework::form! {

@@ -11,7 +11,8 @@ mod task;
 pub use crate::registry::{EventKindName, EventSpec, NodeSpec, PlantChoice};
 pub use expect::{
     BandSpec, Expectation, FinalGraspForceSpec, LocalizationSpec, MetricBandSpec, MetricSpec,
-    RestWindowSpec, SaturationSpec, SignalWindowSpec, SlipLeadSpec, StripPeakSpec, ThesisRowSpec,
+    PeakAfterSpec, ProbeLoopSpec, RestWindowSpec, SaturationSpec, SignalWindowSpec, SlipLeadSpec,
+    StripPeakSpec, ThesisRowSpec,
 };
 pub use node_test::{
     ChannelSpec, CommandExpectation, CommandWithinExpectation, FingerForceChannel,
