@@ -107,6 +107,11 @@ pub struct ObjectStiffness {
     pub centre_of_compliance_m: Vector2<f64>,
     /// Internal (squeeze) force between the fingers, N.
     pub grasp_force_n: f64,
+    /// Weight of the grasped object, N (≥ 0): the controller adds this force, upwards
+    /// (against gravity), to the net force it asks of the fingers, so the object does not
+    /// sag by weight/stiffness. 0 when the task does not know the object (or the hand
+    /// works in the horizontal plane).
+    pub object_weight_n: f64,
     /// The grasp model the controller uses.
     pub grasp_model: GraspModel,
 }

@@ -160,6 +160,7 @@ fn asking_for_a_mode_the_plant_lacks_fails_the_run_before_commanding_it() {
                 damping: nalgebra::Vector3::new(1.0, 1.0, 0.01),
                 centre_of_compliance_m: nalgebra::Vector2::zeros(),
                 grasp_force_n: 1.0,
+                object_weight_n: 0.0,
                 grasp_model: deft_framework::GraspModel::default(),
             }),
             ModeKind::ObjectStiffness,
