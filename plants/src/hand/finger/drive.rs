@@ -187,10 +187,9 @@ impl Drive {
         } else {
             Vector2::zeros()
         };
-        let j = linkage.jacobian_in_finger(self.q_rad);
+        let (j, centripetal) = linkage.jacobian_and_centripetal(self.q_rad, self.qd_rad_s);
         let jt = j.transpose();
         let m = Matrix2::from_diagonal(&p.inertia_kg_m2) + jt * j * p.tip_mass_kg;
-        let centripetal = linkage.centripetal_in_finger_m_s2(self.q_rad, self.qd_rad_s);
         let torque = self.motor_n_m + jt * (load - centripetal * p.tip_mass_kg);
         let a = m + Matrix2::from_diagonal(&(p.viscous_n_m_s * dt_s));
         let b = m * self.qd_rad_s + torque * dt_s;

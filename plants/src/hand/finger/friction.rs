@@ -22,6 +22,25 @@ use nalgebra::{Matrix2, Vector2};
 
 /// The velocity after one step: the minimiser above. Non-finite input gives zero.
 pub fn implicit_coulomb_step(a: &Matrix2<f64>, b: &Vector2<f64>, c: &Vector2<f64>) -> Vector2<f64> {
+    // The two common cases first, each accepted only if it meets the optimality
+    // conditions exactly: both joints stuck (`|bᵢ| ≤ cᵢ`), and both sliding the way the
+    // frictionless update would move them.
+    if b.x.abs() <= c.x && b.y.abs() <= c.y {
+        return Vector2::zeros();
+    }
+    if let Some(inverse) = a.try_inverse() {
+        let free = inverse * b;
+        let s = Vector2::new(free.x.signum(), free.y.signum());
+        let v = inverse * (b - s.component_mul(c));
+        if v.x * s.x > 0.0 && v.y * s.y > 0.0 {
+            return v;
+        }
+    }
+    enumerate(a, b, c)
+}
+
+/// The minimiser by trying all nine stick/slide patterns.
+fn enumerate(a: &Matrix2<f64>, b: &Vector2<f64>, c: &Vector2<f64>) -> Vector2<f64> {
     let objective =
         |v: &Vector2<f64>| 0.5 * v.dot(&(a * v)) - b.dot(v) + c.x * v.x.abs() + c.y * v.y.abs();
     let mut best = Vector2::zeros();
@@ -85,6 +104,13 @@ mod tests {
                 }
             }
             assert!(v.norm() > 0.0);
+        }
+        // The shortcuts agree with the full enumeration.
+        for k in 0..200 {
+            let t = k as f64 * 0.37;
+            let b = Vector2::new(3.0 * t.sin(), 2.0 * (1.3 * t).cos());
+            let v = implicit_coulomb_step(&a, &b, &c);
+            assert!((v - enumerate(&a, &b, &c)).norm() < 1e-12, "{b:?}");
         }
         let nan = Vector2::new(f64::NAN, 0.0);
         assert_eq!(implicit_coulomb_step(&a, &nan, &c), Vector2::zeros());

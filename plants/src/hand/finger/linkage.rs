@@ -125,14 +125,28 @@ impl Linkage {
 
     /// Jacobian `∂p/∂q` of the fingertip centre in the finger frame, m/rad.
     pub fn jacobian_in_finger(&self, q_rad: Vector2<f64>) -> Matrix2<f64> {
+        self.jacobian_and_centripetal(q_rad, Vector2::zeros()).0
+    }
+
+    /// The Jacobian in the finger frame and `J̇·q̇` (see
+    /// [`Linkage::centripetal_in_finger_m_s2`]) from one evaluation of the link angles.
+    pub fn jacobian_and_centripetal(
+        &self,
+        q_rad: Vector2<f64>,
+        qd_rad_s: Vector2<f64>,
+    ) -> (Matrix2<f64>, Vector2<f64>) {
         let (s1, c1) = q_rad.x.sin_cos();
         let (s2, c2) = q_rad.y.sin_cos();
-        Matrix2::new(
+        let a1 = self.l1_m * qd_rad_s.x * qd_rad_s.x;
+        let a2 = self.l2_m * qd_rad_s.y * qd_rad_s.y;
+        let centripetal = -Vector2::new(a1 * c1 + a2 * c2, a1 * s1 + a2 * s2);
+        let j = Matrix2::new(
             -self.l1_m * s1,
             -self.l2_m * s2,
             self.l1_m * c1,
             self.l2_m * c2,
-        )
+        );
+        (j, centripetal)
     }
 
     /// Jacobian `∂p/∂q` of the fingertip centre in the base frame, m/rad.

@@ -77,6 +77,9 @@ pub struct JointSensors {
     corner_rad_s: f64,
     /// The amplifier's output (the low-passed true velocity), rad/s.
     filtered_rad_s: Vector2<f64>,
+    /// The step the filter gain was last computed for, s, and that gain (the physics step
+    /// rarely changes, and `exp` is a good part of a step's cost).
+    alpha_for_dt: (f64, f64),
     noise: NoiseSource,
 }
 
@@ -99,6 +102,7 @@ impl JointSensors {
             velocity_resolution_rad_s: config.velocity_resolution_rad_s,
             corner_rad_s: TAU * config.velocity_corner_hz,
             filtered_rad_s: Vector2::zeros(),
+            alpha_for_dt: (0.0, 0.0),
             noise: NoiseSource::new(0, JOINT_SENSOR_STREAM + finger as u64),
         }
     }
@@ -114,7 +118,10 @@ impl JointSensors {
         if !(dt_s > 0.0 && qd_rad_s.iter().all(|v| v.is_finite())) {
             return;
         }
-        let alpha = -f64::exp_m1(-self.corner_rad_s * dt_s);
+        if self.alpha_for_dt.0 != dt_s {
+            self.alpha_for_dt = (dt_s, -f64::exp_m1(-self.corner_rad_s * dt_s));
+        }
+        let alpha = self.alpha_for_dt.1;
         self.filtered_rad_s += (qd_rad_s - self.filtered_rad_s) * alpha;
     }
 

@@ -648,3 +648,74 @@ fn the_velocity_servo_moves_the_tips_as_the_tool_frame_asks() {
     assert!(push[0].y > 1.3 && push[0].y < 1.56, "push {push:?}");
     assert!(push[1].y < -1.3 && push[1].y > -1.56, "push {push:?}");
 }
+
+#[test]
+fn object_stiffness_set_point_starts_at_the_estimate_and_moves_with_the_command() {
+    let r = 0.0157;
+    let tips = tips_on_block(r, 0.0);
+    let mut hand = Hand::new(&HandConfig::default(), [r, r]);
+    hand.reset([tips[0].centre_m, tips[1].centre_m], 4).unwrap();
+    let mut command = velocity_command();
+    command.mode = ControlMode::ObjectStiffness(object_params(GraspModel::default()));
+    command.velocity[Axis::Vx.index()] = 0.01;
+    command.velocity[Axis::Wz.index()] = 0.2;
+    // Entering: the desired pose is the estimate at the first tick (then moved one tick).
+    hand.step(0, 0.0, &command, &[TipLoad::default(); 2]);
+    let servo = hand.servo().object;
+    let first = servo.estimate.unwrap().pose;
+    let moved = servo.desired - first;
+    assert!(
+        (moved - Vector3::new(0.01, 0.0, 0.2) * 0.002).norm() < 1e-12,
+        "{moved:?}"
+    );
+    // Five more ticks (ten physics steps of 0.2 ms each per tick), base frame.
+    let mut t = DT_NS;
+    for _ in 0..50 {
+        hand.step(t, 0.0, &command, &[TipLoad::default(); 2]);
+        t += DT_NS;
+    }
+    let moved = hand.servo().object.desired - first;
+    assert!(
+        (moved - Vector3::new(0.01, 0.0, 0.2) * 0.012).norm() < 1e-12,
+        "{moved:?}"
+    );
+}
+
+#[test]
+fn runs_repeat_bit_for_bit_for_a_seed_and_differ_between_seeds() {
+    let trace = |seed: u64| {
+        let mut hand = Hand::new(&HandConfig::default(), [0.002; 2]);
+        hand.reset(home_tips(), seed).unwrap();
+        let mut command = velocity_command();
+        command.velocity[Axis::Vy.index()] = 0.01;
+        run(&mut hand, 0, 2000, &command, |s| Vector2::new(0.2 * s, 0.0));
+        (hand.tips(), hand.measured_tips())
+    };
+    assert_eq!(trace(7), trace(7));
+    assert_ne!(trace(7).1, trace(8).1);
+    // At rest, the measured tips scatter about the truth by the sensors' noise: 0.03 mm
+    // peak to peak per axis (±3σ), plus the converter's 1.9 µm steps.
+    let mut hand = Hand::new(&HandConfig::default(), [0.002; 2]);
+    hand.reset(home_tips(), 9).unwrap();
+    let (mut lo, mut hi, mut sum_sq, mut n) = (f64::MAX, f64::MIN, 0.0, 0.0);
+    let command = velocity_command();
+    let mut t = 0;
+    for _ in 0..2000 {
+        // One servo tick per call.
+        t = run(&mut hand, t, 10, &command, |_| Vector2::zeros());
+        let error = hand.measured_tips()[0].centre_m.y - hand.tips()[0].centre_m.y;
+        (lo, hi, sum_sq, n) = (
+            lo.min(error),
+            hi.max(error),
+            sum_sq + error * error,
+            n + 1.0,
+        );
+    }
+    let sigma = (sum_sq / n).sqrt();
+    assert!((sigma / 5e-6 - 1.0).abs() < 0.15, "σ {sigma}");
+    assert!(
+        hi - lo > 0.025e-3 && hi - lo < 0.04e-3,
+        "peak to peak {}",
+        hi - lo
+    );
+}
