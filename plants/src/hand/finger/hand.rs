@@ -1,7 +1,7 @@
 //! The two fingers and their servo: the part of the planar hand the plant composes with
 //! the world.
 
-use nalgebra::Vector2;
+use nalgebra::{Matrix2, Vector2};
 
 use deft_framework::{Command, Nanos};
 
@@ -83,10 +83,14 @@ impl Hand {
     /// due, then integrates the drives under the world's loads.
     pub fn step(&mut self, now_ns: Nanos, dt_s: f64, command: &Command, loads: &[TipLoad; 2]) {
         if self.servo.due(now_ns, self.config.servo.period_ns) {
-            for i in 0..2 {
-                let finger = &mut self.fingers[i];
-                self.readings[i] = finger.sensors.sample(finger.drive.q_rad);
-                self.measured[i] = finger.measured_tip(&self.readings[i]);
+            // The Jacobian at the measured angles serves both the measured tip velocity
+            // and τ = Jᵀ·f.
+            let mut jacobians = [Matrix2::zeros(); 2];
+            for (i, finger) in self.fingers.iter_mut().enumerate() {
+                let reading = finger.sensors.sample(finger.drive.q_rad);
+                (self.measured[i], jacobians[i]) =
+                    finger.tip_and_jacobian_for(reading.q_rad, reading.qd_rad_s);
+                self.readings[i] = reading;
             }
             let force_n = self.servo.tick(
                 &self.config.servo,
@@ -94,10 +98,9 @@ impl Hand {
                 &self.measured,
                 &self.tip_radius_m,
             );
-            for ((finger, reading), force) in
-                self.fingers.iter_mut().zip(&self.readings).zip(force_n)
+            for ((finger, jacobian), force) in self.fingers.iter_mut().zip(&jacobians).zip(force_n)
             {
-                finger.command_tip_force(reading, force);
+                finger.command_tip_force_through(jacobian, force);
             }
         }
         for (finger, load) in self.fingers.iter_mut().zip(loads) {

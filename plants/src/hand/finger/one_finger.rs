@@ -1,7 +1,7 @@
 //! One finger: its linkage, drive and joint sensors, and the maps between its joints and
 //! its fingertip in the base frame.
 
-use nalgebra::Vector2;
+use nalgebra::{Matrix2, Vector2};
 
 use super::HandConfig;
 use super::drive::{Drive, JointParameters};
@@ -37,10 +37,21 @@ impl Finger {
 
     /// The fingertip for joint angles and velocities `q_rad`, `qd_rad_s`.
     pub fn tip_for(&self, q_rad: Vector2<f64>, qd_rad_s: Vector2<f64>) -> TipState {
-        TipState {
+        self.tip_and_jacobian_for(q_rad, qd_rad_s).0
+    }
+
+    /// The fingertip and the base-frame Jacobian for `q_rad`, `qd_rad_s`.
+    pub fn tip_and_jacobian_for(
+        &self,
+        q_rad: Vector2<f64>,
+        qd_rad_s: Vector2<f64>,
+    ) -> (TipState, Matrix2<f64>) {
+        let j = self.linkage.jacobian_in_base(q_rad);
+        let tip = TipState {
             centre_m: self.linkage.tip_centre_in_base_m(q_rad),
-            velocity_m_s: self.linkage.jacobian_in_base(q_rad) * qd_rad_s,
-        }
+            velocity_m_s: j * qd_rad_s,
+        };
+        (tip, j)
     }
 
     /// The true fingertip.
@@ -57,7 +68,18 @@ impl Finger {
     /// at the measured angles `reading` (`τ = Jᵀ·f`), through the amplifiers.
     pub fn command_tip_force(&mut self, reading: &JointReading, force_in_base_n: Vector2<f64>) {
         let j = self.linkage.jacobian_in_base(reading.q_rad);
-        self.drive.motor_n_m = self.joints.amplify(j.transpose() * force_in_base_n);
+        self.command_tip_force_through(&j, force_in_base_n);
+    }
+
+    /// As [`Finger::command_tip_force`] with the measured base-frame Jacobian given.
+    pub fn command_tip_force_through(
+        &mut self,
+        jacobian_in_base: &Matrix2<f64>,
+        force_in_base_n: Vector2<f64>,
+    ) {
+        self.drive.motor_n_m = self
+            .joints
+            .amplify(jacobian_in_base.transpose() * force_in_base_n);
     }
 
     /// The force the motors' delivered torques exert at the true fingertip, base frame, N

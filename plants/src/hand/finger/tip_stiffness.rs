@@ -13,6 +13,14 @@
 //! a positive grip opens the jaw. The frame comes from the set-points rather than the
 //! measured tips so sensor noise does not turn into set-point motion.
 //!
+//! **Sampled-data limit.** The gains act through a 500 Hz zero-order hold on a tip of
+//! reflected mass `m`. For that loop with an ideal velocity and no friction the sampled
+//! system is stable only while `K·T/2 < B < 2m/T`: with the default `m ≈ 0.069 kg` and
+//! `T = 2 ms`, `B = 5 N·s/m` goes unstable above `K ≈ 5000 N/m` (ω·T ≈ 0.55; the 150 Hz
+//! velocity amplifier's lag brings it nearer 4500), and no damping makes `K` above
+//! `4m/T² ≈ 69 000 N/m` stable. Joint Coulomb friction moves the onset for finite kicks
+//! up (the dead band swallows small oscillations). The tests check both sides.
+//!
 //! **Anti-windup.** After each update the set-point's lead over the measured tip is
 //! clipped to `max_set_point_lead_m`, so a tip blocked by an object pushes with at most
 //! `K·lead` (plus damping) and backs off at once when the command reverses.
