@@ -447,8 +447,10 @@ fn a_five_degree_grasp_model_error_couples_as_the_stiffness_error_matrix_predict
     println!("E (deft order fx(up) fy(jaw) τ f_g, SI):\n{e}");
     // Forces survive; the squeeze, applied along the level line between the model's
     // contacts while the true contacts sit r·sin ξ above (finger 0) and below (finger 1)
-    // their model places, becomes a moment of 2·r·sin ξ per newton: r_f·sin 5° per finger,
-    // 0.131 N·cm per N as in the thesis's E[2][·].
+    // their model places, becomes a moment of 2·r·sin ξ per newton: r_f·sin 5° = 0.131
+    // N·cm per N at each contact, the thesis's E[2][0] magnitude. (The thesis puts it in
+    // the jaw-force column, which needs a G that carries the jaw force through one finger;
+    // the symmetric G used here splits it equally, so it lands in the squeeze column.)
     assert!(
         (e[(2, 3)] + 2.0 * r * yaw.sin()).abs() < 1e-6,
         "{}",
