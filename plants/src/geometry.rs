@@ -94,6 +94,18 @@ pub fn vec2_from_parry(v: Vec2) -> Vector2<f64> {
     Vector2::new(v.x, v.y)
 }
 
+/// nalgebra 2-D vectors (a polygon's vertices) as parry2d vectors, for building a
+/// shape. Allocates: for construction, not for a physics step.
+pub fn vecs2_to_parry(vs: &[Vector2<f64>]) -> Vec<Vec2> {
+    vs.iter().map(vec2_to_parry).collect()
+}
+
+/// parry2d vectors (a shape's vertices or normals) as nalgebra 2-D vectors. Allocates:
+/// for construction, not for a physics step.
+pub fn vecs2_from_parry(vs: &[Vec2]) -> Vec<Vector2<f64>> {
+    vs.iter().copied().map(vec2_from_parry).collect()
+}
+
 /// A nalgebra 2-D point as a parry2d point (a `DVec2`).
 pub fn point2_to_parry(p: &Point2<f64>) -> Vec2 {
     Vec2::new(p.x, p.y)
