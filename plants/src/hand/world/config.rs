@@ -350,8 +350,9 @@ pub struct HumanConfig {
     pub presented_pose: Isometry2<f64>,
     /// Optional scripted motion of the presented pose. Default none.
     pub motion: Option<HumanMotion>,
-    /// Translational stiffness, N/m (> 0). Default 200: a relaxed grip that lets the
-    /// hand's fingers move the object a few millimetres with a newton.
+    /// Translational stiffness, N/m (> 0). Default 500: a relaxed grip that lets the
+    /// robot's fingers move the object 2 mm with a newton (and lets a 55 g peg sag
+    /// 1 mm).
     pub translational_stiffness_n_m: f64,
     /// Translational damping, N·s/m (≥ 0). Default 4.
     pub translational_damping_n_s_m: f64,
@@ -373,7 +374,7 @@ impl Default for HumanConfig {
         HumanConfig {
             presented_pose: Isometry2::identity(),
             motion: None,
-            translational_stiffness_n_m: 200.0,
+            translational_stiffness_n_m: 500.0,
             translational_damping_n_s_m: 4.0,
             rotational_stiffness_n_m_rad: 0.05,
             rotational_damping_n_m_s_rad: 0.001,
@@ -451,15 +452,16 @@ impl Default for WorldConfig {
 
 impl WorldConfig {
     /// The §5.5.3 world: the peg presented upright by the human hand with its handle
-    /// centre at the base origin, the slot (untilted, 10 µm clearance) 45 mm below, so
-    /// the peg tip starts at the mouth; no table.
+    /// centre at the base origin, the slot (untilted, 10 µm clearance) with its mouth
+    /// 50 mm below, so the peg tip (45 mm down, sagging 1 mm in the hand) starts 4 mm
+    /// above it; no table.
     pub fn peg_insertion() -> Self {
         WorldConfig {
             object: ObjectConfig::Peg(PegConfig::default()),
             start: ObjectStart::InHumanHand,
             table: None,
             slot: Some(SlotConfig {
-                mouth_centre_in_base_m: Vector2::new(-0.046, 0.0),
+                mouth_centre_in_base_m: Vector2::new(-0.05, 0.0),
                 ..SlotConfig::default()
             }),
             human: Some(HumanConfig::default()),

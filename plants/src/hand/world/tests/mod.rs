@@ -1,1 +1,12 @@
-//! Tests of the world's physics, one file per behaviour.
+//! Tests of the world's physics, one file per behaviour, with tolerances derived in
+//! each test from the physics it checks.
+
+mod config;
+mod grip;
+mod human;
+mod probe;
+mod resting;
+mod rolling;
+mod slot;
+mod support;
+mod tracker;
