@@ -233,8 +233,8 @@ pub fn solve_step(
         for row in rows.iter() {
             row.add_to(&mut a, &mut b, dt_s);
         }
-        twist = match a.lu().solve(&b) {
-            Some(v) => v,
+        twist = match a.try_inverse() {
+            Some(inverse) => inverse * b,
             // Singular only for a degenerate (zero-mass) body: hold still.
             None => *twist_now,
         };

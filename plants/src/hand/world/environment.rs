@@ -78,6 +78,18 @@ impl EnvShape {
         }
     }
 
+    /// The nearest surface point to a disc at `p_m` of `radius_m` if it overlaps the
+    /// shape, else `None`.
+    pub fn overlap(&self, p_m: &Vector2<f64>, radius_m: f64) -> Option<SurfacePoint> {
+        match self {
+            EnvShape::Table { .. } => {
+                let sp = self.query(p_m);
+                (sp.distance_m < radius_m).then_some(sp)
+            }
+            EnvShape::Solid(outline) => outline.overlap(p_m, radius_m),
+        }
+    }
+
     /// The corners that can press into the object (none for the table).
     pub fn vertices_m(&self) -> &[Vector2<f64>] {
         match self {

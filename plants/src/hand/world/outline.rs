@@ -119,6 +119,24 @@ impl Outline {
         }
     }
 
+    /// The nearest surface point to a disc at `p_m` of `radius_m` if the disc overlaps
+    /// the outline, else `None`. Cheaper than [`Outline::query`] for the common case of
+    /// a point clear of a polygon: the first face it is further outside than `radius_m`
+    /// decides.
+    pub fn overlap(&self, p_m: &Vector2<f64>, radius_m: f64) -> Option<SurfacePoint> {
+        if !self.normals.is_empty() {
+            let reach = radius_m + self.radius_m;
+            for (v, n) in self.vertices_m.iter().zip(&self.normals) {
+                let s = n.dot(&(p_m - v));
+                if s.is_nan() || s > reach {
+                    return None;
+                }
+            }
+        }
+        let sp = self.query(p_m);
+        (sp.distance_m < radius_m).then_some(sp)
+    }
+
     fn query_segment(&self, p: &Vector2<f64>) -> SurfacePoint {
         let (a, b) = (self.vertices_m[0], self.vertices_m[1]);
         let ab = b - a;

@@ -23,7 +23,7 @@ struct ContactMemory {
 
 /// The planar hand's world: the object as a rigid body and everything it touches.
 /// Built once from a checked [`WorldConfig`]; [`World::step`] allocates nothing.
-#[derive(Clone, Debug)]
+#[derive(Debug)]
 pub struct World {
     config: WorldConfig,
     model: ObjectModel,
@@ -41,6 +41,36 @@ pub struct World {
     vertices_in_base_m: Vec<Vector2<f64>>,
     part_aabbs: Vec<Aabb>,
     slot_force_n: Vector2<f64>,
+}
+
+impl Clone for World {
+    /// A copy that keeps the per-step buffers' full capacity (a derived clone would not,
+    /// and the copy's steps would then allocate).
+    fn clone(&self) -> World {
+        let capacity = self.memory.len();
+        let mut rows = Vec::with_capacity(capacity);
+        rows.extend_from_slice(&self.rows);
+        let mut surface_points_m = Vec::with_capacity(capacity);
+        surface_points_m.extend_from_slice(&self.surface_points_m);
+        World {
+            config: self.config.clone(),
+            model: self.model.clone(),
+            env: self.env.clone(),
+            body: self.body,
+            probe: self.probe.clone(),
+            human: self.human.clone(),
+            tracker: self.tracker.clone(),
+            time_ns: self.time_ns,
+            step_index: self.step_index,
+            settled: self.settled,
+            memory: self.memory.clone(),
+            rows,
+            surface_points_m,
+            vertices_in_base_m: self.vertices_in_base_m.clone(),
+            part_aabbs: self.part_aabbs.clone(),
+            slot_force_n: self.slot_force_n,
+        }
+    }
 }
 
 impl World {
@@ -281,7 +311,10 @@ impl World {
                 if !circle.overlaps(&self.part_aabbs[j]) {
                     continue;
                 }
-                let sp = self.model.parts[j].query(&centre_in_object);
+                let Some(sp) = self.model.parts[j].overlap(&centre_in_object, surface.radius_m)
+                else {
+                    continue;
+                };
                 let depth = surface.radius_m - sp.distance_m;
                 if depth.is_nan() || depth <= 0.0 {
                     continue;
@@ -321,7 +354,9 @@ impl World {
                 }
                 for k in k0..k0 + count {
                     let v = self.vertices_in_base_m[k];
-                    let sp = self.env.shapes[e].query(&v);
+                    let Some(sp) = self.env.shapes[e].overlap(&v, radius) else {
+                        continue;
+                    };
                     let depth = radius - sp.distance_m;
                     if depth.is_nan() || depth <= 0.0 {
                         continue;
@@ -353,7 +388,9 @@ impl World {
                     continue;
                 }
                 let local = pose.inverse_transform_point(&corner.into()).coords;
-                let sp = self.model.parts[j].query(&local);
+                let Some(sp) = self.model.parts[j].overlap(&local, 0.0) else {
+                    continue;
+                };
                 let depth = -sp.distance_m;
                 if depth.is_nan() || depth <= 0.0 {
                     continue;
