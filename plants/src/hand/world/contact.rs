@@ -21,7 +21,10 @@ use super::body::{LinearLoad, directional_jacobian};
 use super::config::ContactLaw;
 
 /// How many times a step may re-solve when contacts change state.
-pub const MAX_ACTIVE_SET_ITERATIONS: usize = 6;
+pub const MAX_ACTIVE_SET_ITERATIONS: usize = 8;
+
+/// How many times one contact may change state within a step before it is held.
+const MAX_CHANGES_PER_STEP: u8 = 2;
 
 /// A contact's state in the active set.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -71,6 +74,7 @@ pub struct ContactRow {
     pub tangential_force_n: f64,
     /// Tangential stretch after the step, m.
     pub stretch_after_m: f64,
+    changes: u8,
     jn: Vector3<f64>,
     jt: Vector3<f64>,
     fn0: f64,
@@ -111,6 +115,7 @@ impl ContactRow {
             normal_force_n: 0.0,
             tangential_force_n: 0.0,
             stretch_after_m: 0.0,
+            changes: 0,
             jn: Vector3::zeros(),
             jt: Vector3::zeros(),
             fn0: 0.0,
@@ -179,10 +184,11 @@ impl ContactRow {
         }
         let cap = self.law.friction_coefficient * f_n;
         let trial = self.stick_force(twist);
+        let slip = ContactMode::Slip(if trial >= 0.0 { 1.0 } else { -1.0 });
         match self.mode {
             ContactMode::Off | ContactMode::Stick if trial.abs() <= cap => ContactMode::Stick,
             ContactMode::Slip(_) if trial.abs() < cap => ContactMode::Stick,
-            _ => ContactMode::Slip(if trial >= 0.0 { 1.0 } else { -1.0 }),
+            _ => slip,
         }
     }
 
@@ -241,14 +247,35 @@ pub fn solve_step(
         let mut changed = false;
         for row in rows.iter_mut() {
             let next = row.next_mode(&twist);
-            if next != row.mode {
+            // A contact on the stick–slip (or touch–part) boundary could cycle: after
+            // two changes in a step it may only go to a state whose force needs no
+            // spring to agree with (slipping at the cap, or off).
+            let held = row.changes >= MAX_CHANGES_PER_STEP
+                && !matches!(
+                    (row.mode, next),
+                    (ContactMode::Stick, ContactMode::Slip(_)) | (_, ContactMode::Off)
+                );
+            if next != row.mode && !held {
                 row.mode = next;
+                row.changes += 1;
                 changed = true;
             }
         }
         if !changed {
             settled = true;
             break;
+        }
+    }
+    if !settled {
+        // The modes changed after the last solve: solve once more with them, so that
+        // the forces reported are still exactly those that move the body.
+        let mut a = m + load.d * dt_s;
+        let mut b = m * twist_now + load.f0 * dt_s;
+        for row in rows.iter() {
+            row.add_to(&mut a, &mut b, dt_s);
+        }
+        if let Some(inverse) = a.try_inverse() {
+            twist = inverse * b;
         }
     }
     for row in rows.iter_mut() {

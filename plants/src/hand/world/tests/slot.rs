@@ -27,6 +27,13 @@ struct Insertion {
     mean_insertion_n: f64,
     /// Final peg yaw, rad.
     yaw_rad: f64,
+    /// Steps (of the 5–15 mm stretch) on which the set of touching wall contacts
+    /// changed: chatter would make this a large fraction of them.
+    contact_changes: usize,
+    /// Steps of that stretch.
+    steps_in_stretch: usize,
+    /// Steps whose active set did not settle.
+    unsettled_steps: usize,
 }
 
 /// The human presents the peg along the slot's axis, its tip 4 mm above the mouth,
@@ -63,7 +70,11 @@ fn insert(offset_m: f64, tilt_rad: f64, yaw_error_rad: f64, friction: f64) -> In
         max_off_axis_m: 0.0,
         mean_insertion_n: 0.0,
         yaw_rad: 0.0,
+        contact_changes: 0,
+        steps_in_stretch: 0,
+        unsettled_steps: 0,
     };
+    let mut touching = 0u64;
     let (mut sum, mut count) = (0.0, 0);
     for _ in 0..(3.5 / DT) as usize {
         world.step(DT, &tips, &surfaces);
@@ -80,9 +91,23 @@ fn insert(offset_m: f64, tilt_rad: f64, yaw_error_rad: f64, friction: f64) -> In
         if depth > 0.002 {
             out.max_off_axis_m = out.max_off_axis_m.max(shaft.dot(&across).abs());
         }
+        // Which of the first 64 contact states touch, as a bit set.
+        let now = world
+            .contacts()
+            .iter()
+            .filter(|c| c.normal_force_n > 0.0)
+            .fold(0u64, |bits, c| bits | 1 << (c.state_index % 64));
         if (0.005..0.015).contains(&depth) {
             sum += -force.dot(&axis);
             count += 1;
+            out.steps_in_stretch += 1;
+            if now != touching {
+                out.contact_changes += 1;
+            }
+        }
+        touching = now;
+        if !world.last_step_settled() {
+            out.unsettled_steps += 1;
         }
         out.depth_m = depth;
     }
@@ -123,6 +148,9 @@ fn a_peg_goes_into_a_slot_tilted_4_6_degrees() {
     // Inside, the peg lies along the slot to within clearance over engagement.
     assert!((run.yaw_rad - tilt).abs() < 2e-3, "{run:?}");
     assert!(run.max_overlap_m < 5e-6, "{run:?}");
+    // Two-point contact holds steadily: no chatter between the walls.
+    assert!(run.contact_changes * 100 < run.steps_in_stretch, "{run:?}");
+    assert_eq!(run.unsettled_steps, 0, "{run:?}");
 }
 
 #[test]
