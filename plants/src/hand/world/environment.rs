@@ -145,12 +145,21 @@ pub struct Environment {
 /// above with base x up) and the optional floor, from the config.
 pub fn slot_solids(slot: &SlotConfig) -> Vec<(EnvPart, Outline)> {
     let slot_in_base = Isometry2::new(slot.mouth_centre_in_base_m, slot.tilt_rad);
-    let half_wall = Vector2::new(0.5 * slot.depth_m, 0.5 * slot.wall_thickness_m);
+    let size = |v: f64| {
+        if v.is_finite() {
+            v.abs().max(1e-9)
+        } else {
+            1e-9
+        }
+    };
+    let half_wall = Vector2::new(0.5 * size(slot.depth_m), 0.5 * size(slot.wall_thickness_m));
     let wall_y = 0.5 * (slot.gap_m + slot.wall_thickness_m);
     let mut out = Vec::with_capacity(3);
     for side in [-1.0, 1.0] {
         let centre = Isometry2::new(Vector2::new(-0.5 * slot.depth_m, side * wall_y), 0.0);
-        let wall = Outline::rectangle(half_wall).expect("checked slot dimensions");
+        let Some(wall) = Outline::rectangle(half_wall) else {
+            continue;
+        };
         out.push((
             EnvPart::SlotWall,
             wall.transformed(&(slot_in_base * centre)),
@@ -159,18 +168,19 @@ pub fn slot_solids(slot: &SlotConfig) -> Vec<(EnvPart, Outline)> {
     if slot.floor {
         // The lower parallel under the gap, as thick as a wall, its top the slot's floor.
         let half = Vector2::new(
-            0.5 * slot.wall_thickness_m,
-            0.5 * slot.gap_m + slot.wall_thickness_m,
+            0.5 * size(slot.wall_thickness_m),
+            0.5 * size(slot.gap_m) + size(slot.wall_thickness_m),
         );
         let centre = Isometry2::new(
             Vector2::new(-slot.depth_m - 0.5 * slot.wall_thickness_m, 0.0),
             0.0,
         );
-        let floor = Outline::rectangle(half).expect("checked slot dimensions");
-        out.push((
-            EnvPart::SlotFloor,
-            floor.transformed(&(slot_in_base * centre)),
-        ));
+        if let Some(floor) = Outline::rectangle(half) {
+            out.push((
+                EnvPart::SlotFloor,
+                floor.transformed(&(slot_in_base * centre)),
+            ));
+        }
     }
     out
 }

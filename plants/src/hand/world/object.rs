@@ -28,19 +28,34 @@ fn polygon_mass(part: &Outline, mass_kg: f64) -> MassProperties {
     MassProperties::from_convex_polygon(mass_kg / area, &pts)
 }
 
+/// The smallest side a shape is built with: an unchecked config's zero, negative or
+/// NaN size becomes this, so that building never panics (check the config first).
+const MIN_SIDE_M: f64 = 1e-9;
+
+fn side(value_m: f64) -> f64 {
+    if value_m.is_finite() {
+        value_m.abs().max(MIN_SIDE_M)
+    } else {
+        MIN_SIDE_M
+    }
+}
+
 fn rectangle(length_m: f64, width_m: f64) -> Outline {
-    Outline::rectangle(Vector2::new(0.5 * length_m, 0.5 * width_m))
-        .expect("a checked rectangle has positive sides")
+    let half = Vector2::new(0.5 * side(length_m), 0.5 * side(width_m));
+    Outline::rectangle(half)
+        .unwrap_or_else(|| Outline::capsule(Vector2::zeros(), Vector2::zeros(), MIN_SIDE_M))
 }
 
 fn peg_parts(p: &PegConfig) -> [Outline; 2] {
     let handle = rectangle(p.handle_length_m, p.handle_width_m);
-    let (top, bottom, r, c) = (
-        -0.5 * p.handle_length_m,
-        -p.tip_depth_m,
-        0.5 * p.diameter_m,
-        p.chamfer_m,
-    );
+    let r = 0.5 * side(p.diameter_m);
+    let c = if p.chamfer_m.is_finite() {
+        p.chamfer_m.clamp(0.0, 0.98 * r)
+    } else {
+        0.0
+    };
+    let top = -0.5 * side(p.handle_length_m);
+    let bottom = (-side(p.tip_depth_m)).min(top - c - MIN_SIDE_M);
     let shaft = if c > 0.0 {
         Outline::polygon(&[
             Vector2::new(bottom + c, -r),
@@ -58,12 +73,14 @@ fn peg_parts(p: &PegConfig) -> [Outline; 2] {
             Vector2::new(bottom, r),
         ])
     }
-    .expect("a checked peg's shaft is convex");
+    .unwrap_or_else(|| rectangle(bottom - top, 2.0 * r));
     [handle, shaft]
 }
 
 impl ObjectModel {
-    /// The model of a checked object config.
+    /// The model of an object config (which should have passed
+    /// [`WorldConfig::check`](super::WorldConfig::check); an unchecked one's bad sizes
+    /// are made tiny and positive rather than panicking).
     pub fn new(config: &ObjectConfig) -> ObjectModel {
         let (parts, mass, inertia_override) = match config {
             ObjectConfig::Block(b) => {

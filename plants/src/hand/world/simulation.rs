@@ -74,9 +74,9 @@ impl Clone for World {
 }
 
 impl World {
-    /// The world of `config`, which must have passed [`WorldConfig::check`] (an
-    /// unchecked one may give NaNs, never a panic in [`World::step`]). The object is at
-    /// its start pose, as after `reset(0)`.
+    /// The world of `config`, which should have passed [`WorldConfig::check`] (an
+    /// unchecked one may give NaNs or a body that does not move, never a panic). The
+    /// object is at its start pose, as after `reset(0)`.
     pub fn new(config: &WorldConfig) -> World {
         let model = ObjectModel::new(&config.object);
         let env = Environment::new(config.table.as_ref(), config.slot.as_ref());
@@ -103,6 +103,12 @@ impl World {
         };
         world.reset(0);
         world
+    }
+
+    /// The world of `config` if it passes [`WorldConfig::check`].
+    pub fn try_new(config: &WorldConfig) -> Result<World, super::WorldConfigError> {
+        config.check()?;
+        Ok(World::new(config))
     }
 
     /// Puts the object at its start pose (at rest; on the table or in the human's
@@ -184,7 +190,7 @@ impl World {
         if !(dt_s.is_finite() && dt_s > 0.0) {
             return loads;
         }
-        self.step_index += 1;
+        self.step_index = self.step_index.wrapping_add(1);
         let time_s = self.time_ns as f64 * 1e-9;
         let pose = self.object_pose();
         let com = self.body.com_m;
@@ -262,7 +268,8 @@ impl World {
         if let Some(p) = &mut self.probe {
             p.finish(&twist, dt_s);
         }
-        self.time_ns += (dt_s * 1e9).round() as u64;
+        // Saturating: an absurd dt_s must not overflow (and panic) the clock.
+        self.time_ns = self.time_ns.saturating_add((dt_s * 1e9).round() as u64);
         let pose = self.object_pose();
         self.tracker.step(self.time_ns, &pose);
         loads
@@ -284,7 +291,7 @@ impl World {
 
     fn memory_of(&self, index: usize) -> (f64, ContactMode) {
         let m = &self.memory[index];
-        if m.last_step + 1 == self.step_index {
+        if m.last_step.wrapping_add(1) == self.step_index {
             (m.stretch_m, m.mode)
         } else {
             (0.0, ContactMode::Stick)
@@ -397,7 +404,7 @@ impl World {
                 }
                 let index = corner_base + c * n_parts + j;
                 let memory = &self.memory[index];
-                let (stretch, mode) = if memory.last_step + 1 == self.step_index {
+                let (stretch, mode) = if memory.last_step.wrapping_add(1) == self.step_index {
                     (memory.stretch_m, memory.mode)
                 } else {
                     (0.0, ContactMode::Stick)

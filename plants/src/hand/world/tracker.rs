@@ -48,7 +48,7 @@ impl Tracker {
         if time_ns < self.next_sample_ns {
             return;
         }
-        self.next_sample_ns = (time_ns / self.period_ns + 1) * self.period_ns;
+        self.next_sample_ns = (time_ns / self.period_ns + 1).saturating_mul(self.period_ns);
         let half = 0.5 * self.config.led_spacing_m;
         let sigma = self.config.noise_peak_to_peak_m / 6.0;
         let mut led = |x: f64| {

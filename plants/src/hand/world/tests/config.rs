@@ -84,3 +84,44 @@ fn nan_inputs_do_not_panic_and_leave_the_world_alone() {
     );
     assert!(loads[0].contact.is_some());
 }
+
+#[test]
+fn an_unchecked_config_builds_and_steps_without_panicking() {
+    let mut config = WorldConfig::peg_insertion();
+    config.object = ObjectConfig::Peg(crate::hand::world::PegConfig {
+        diameter_m: -1.0,
+        chamfer_m: f64::NAN,
+        tip_depth_m: 0.0,
+        shaft_mass_kg: 0.0,
+        ..Default::default()
+    });
+    config.slot.as_mut().unwrap().gap_m = f64::NAN;
+    config.probe = Some(ProbeConfig {
+        direction_in_base: Vector2::zeros(),
+        start_s: 0.0,
+        ..ProbeConfig::default()
+    });
+    assert!(World::try_new(&config).is_err());
+    let mut world = World::new(&config);
+    world.step(1e-4, &tips_away(), &[point_tip(1.0); 2]);
+    let zero_block = WorldConfig {
+        object: ObjectConfig::Block(BlockConfig {
+            length_m: 0.0,
+            width_m: -0.01,
+            mass_kg: 0.0,
+            moment_of_inertia_kg_m2: Some(-1.0),
+        }),
+        ..WorldConfig::default()
+    };
+    let mut world = World::new(&zero_block);
+    world.step(1e-4, &tips_away(), &[point_tip(1.0); 2]);
+}
+
+#[test]
+fn absurd_steps_do_not_panic() {
+    let mut world = World::new(&WorldConfig::default());
+    let surfaces = [point_tip(1.0); 2];
+    world.step(1e300, &tips_away(), &surfaces);
+    world.step(1e300, &tips_away(), &surfaces);
+    world.step(1e-4, &tips_away(), &surfaces);
+}
