@@ -30,8 +30,21 @@
 //!   walls and floor (machinist's parallels: rectangles, optionally tilted about the
 //!   mouth). Contacts are per vertex both ways, so a flat on a flat has two-point
 //!   support and a corner on a face is found whichever body owns the corner.
-//! - **Probe** ([`probe`]) on the two-axis force sensor, **human hand** ([`human`]),
-//!   **optical tracker** ([`tracker`]): see their configs.
+//!   The fingertips touch only the object: tip–table and tip–slot contact is not
+//!   modelled (the tasks keep the fingers clear of them).
+//! - **Probe** ([`probe`]) on the two-axis force sensor (720 kN/m along its axis, the
+//!   §2.2.1 flexure), scripted ±1 N at 0.5 mm/s; **human hand** ([`human`], 500 N/m
+//!   and 0.05 N·m/rad to the presented pose; lets go after both tips press ≥ 1 N for
+//!   0.3 s, opening over 0.1 s); **optical tracker** ([`tracker`], two LEDs 20 mm
+//!   apart, 0.1 mm peak-to-peak each, 100 Hz): see their configs.
+//!
+//! # Contact stiffnesses
+//!
+//! | contact | `k_n`, `k_t` | `c_n`, `c_t` | μ | why |
+//! |---|---|---|---|---|
+//! | fingertip | from [`TipSurface`](crate::hand::tip::TipSurface) | `c_n`, `c_n·k_t/k_n` | tip's | the rubber is the fingers' |
+//! | slot (steel) | 2·10⁶ N/m | 200 N·s/m | 0.1 | 0.5 µm/N ≪ the 5 µm a side |
+//! | table | 10⁵ N/m | 30 N·s/m | 0.3 | a bench top, 10 µm/N |
 //!
 //! # The step, and what limits it
 //!
