@@ -7,7 +7,8 @@ use nalgebra::{Point2, Rotation2, Vector2};
 use super::support::{point_tip, tips_away};
 use crate::hand::world::{HumanConfig, HumanMotion, SlotConfig, World, WorldConfig};
 
-const DT: f64 = 2e-4;
+/// The physics steps the lead may choose between (0.1–0.5 ms).
+const STEPS_S: [f64; 3] = [1e-4, 2e-4, 5e-4];
 const TIP_DEPTH_M: f64 = 0.045;
 
 /// What an insertion did.
@@ -39,7 +40,7 @@ struct Insertion {
 /// The human presents the peg along the slot's axis, its tip 4 mm above the mouth,
 /// `offset_m` across the axis and turned `yaw_error_rad` from it (Whitney's initial
 /// errors), and pushes it 25 mm along the axis at 8 mm/s.
-fn insert(offset_m: f64, tilt_rad: f64, yaw_error_rad: f64, friction: f64) -> Insertion {
+fn insert(dt: f64, offset_m: f64, tilt_rad: f64, yaw_error_rad: f64, friction: f64) -> Insertion {
     let mut config = WorldConfig::peg_insertion();
     let slot = config.slot.as_mut().unwrap();
     slot.tilt_rad = tilt_rad;
@@ -76,8 +77,8 @@ fn insert(offset_m: f64, tilt_rad: f64, yaw_error_rad: f64, friction: f64) -> In
     };
     let mut touching = 0u64;
     let (mut sum, mut count) = (0.0, 0);
-    for _ in 0..(3.5 / DT) as usize {
-        world.step(DT, &tips, &surfaces);
+    for _ in 0..(3.5 / dt) as usize {
+        world.step(dt, &tips, &surfaces);
         let pose = world.object_pose();
         let tip = (pose * Point2::new(-TIP_DEPTH_M, 0.0)).coords - mouth;
         let depth = tip.dot(&axis);
@@ -121,42 +122,56 @@ const OFF_AXIS_LIMIT_M: f64 = 0.5 * 10e-6 + 2e-6;
 
 #[test]
 fn an_aligned_peg_goes_in_without_touching_the_walls() {
-    let run = insert(0.0, 0.0, 0.0, 0.1);
-    assert!(run.depth_m > 0.018, "{run:?}");
-    assert_eq!(run.max_lateral_n, 0.0, "{run:?}");
-    assert!(run.max_off_axis_m <= OFF_AXIS_LIMIT_M, "{run:?}");
+    for dt in STEPS_S {
+        let run = insert(dt, 0.0, 0.0, 0.0, 0.1);
+        assert!(run.depth_m > 0.018, "dt {dt}: {run:?}");
+        assert_eq!(run.max_lateral_n, 0.0, "dt {dt}: {run:?}");
+        assert!(run.max_off_axis_m <= OFF_AXIS_LIMIT_M, "dt {dt}: {run:?}");
+    }
 }
+
+/// Largest overlap: a newton presses the steel 0.5 µm, and a corner closing at up to
+/// 4 mm/s gets `v·dt` (2 µm at 0.5 ms) in before the step that finds it.
+const OVERLAP_LIMIT_M: f64 = 3e-6;
 
 #[test]
 fn a_peg_off_by_less_than_the_chamfer_is_guided_in_by_it_without_tunnelling() {
-    let run = insert(0.0003, 0.0, 0.0, 0.1);
-    assert!(run.depth_m > 0.018, "{run:?}");
-    // The chamfer pushed it over: the human's 500 N/m over 0.3 mm is 0.15 N.
-    assert!(run.max_lateral_n > 0.05, "{run:?}");
-    assert!(run.max_off_axis_m <= OFF_AXIS_LIMIT_M, "{run:?}");
-    assert!(run.max_overlap_m < 2e-6, "{run:?}");
+    for dt in STEPS_S {
+        let run = insert(dt, 0.0003, 0.0, 0.0, 0.1);
+        assert!(run.depth_m > 0.018, "dt {dt}: {run:?}");
+        // The chamfer pushed it over: the human's 500 N/m over 0.3 mm is 0.15 N.
+        assert!(run.max_lateral_n > 0.05, "dt {dt}: {run:?}");
+        assert!(run.max_off_axis_m <= OFF_AXIS_LIMIT_M, "dt {dt}: {run:?}");
+        assert!(run.max_overlap_m < OVERLAP_LIMIT_M, "dt {dt}: {run:?}");
+    }
 }
 
 #[test]
 fn a_peg_goes_into_a_slot_tilted_4_6_degrees() {
     let tilt = 4.6f64.to_radians();
-    // Presented along the slot, 0.2 mm and 1° off.
-    let run = insert(0.0002, tilt, 1f64.to_radians(), 0.1);
-    assert!(run.depth_m > 0.015, "{run:?}");
-    assert!(run.max_lateral_n > 0.05, "{run:?}");
-    assert!(run.max_off_axis_m <= OFF_AXIS_LIMIT_M, "{run:?}");
-    // Inside, the peg lies along the slot to within clearance over engagement.
-    assert!((run.yaw_rad - tilt).abs() < 2e-3, "{run:?}");
-    assert!(run.max_overlap_m < 5e-6, "{run:?}");
-    // Two-point contact holds steadily: no chatter between the walls.
-    assert!(run.contact_changes * 100 < run.steps_in_stretch, "{run:?}");
-    assert_eq!(run.unsettled_steps, 0, "{run:?}");
+    for dt in STEPS_S {
+        // Presented along the slot, 0.2 mm and 1° off.
+        let run = insert(dt, 0.0002, tilt, 1f64.to_radians(), 0.1);
+        assert!(run.depth_m > 0.015, "dt {dt}: {run:?}");
+        assert!(run.max_lateral_n > 0.05, "dt {dt}: {run:?}");
+        assert!(run.max_off_axis_m <= OFF_AXIS_LIMIT_M, "dt {dt}: {run:?}");
+        // Inside, the peg lies along the slot to within clearance over engagement.
+        assert!((run.yaw_rad - tilt).abs() < 2e-3, "dt {dt}: {run:?}");
+        assert!(run.max_overlap_m < OVERLAP_LIMIT_M, "dt {dt}: {run:?}");
+        // Two-point contact holds steadily: no chatter between the walls.
+        assert!(
+            run.contact_changes * 100 < run.steps_in_stretch,
+            "dt {dt}: {run:?}"
+        );
+        assert_eq!(run.unsettled_steps, 0, "dt {dt}: {run:?}");
+    }
 }
 
 #[test]
 fn friction_raises_the_force_needed_to_push_the_peg_in() {
     let tilt = 4.6f64.to_radians();
-    let [none, low, high] = [0.0, 0.1, 0.3].map(|mu| insert(0.0002, tilt, 1f64.to_radians(), mu));
+    let [none, low, high] =
+        [0.0, 0.1, 0.3].map(|mu| insert(2e-4, 0.0002, tilt, 1f64.to_radians(), mu));
     // Without friction the walls push across the axis only.
     assert!(
         none.mean_insertion_n.abs() < 0.2 * low.mean_insertion_n,
@@ -166,7 +181,6 @@ fn friction_raises_the_force_needed_to_push_the_peg_in() {
     // Coulomb: the force along the walls scales with μ (the normal forces are set by
     // the misalignment the compliance takes up, nearly the same in both).
     let ratio = high.mean_insertion_n / low.mean_insertion_n;
-    eprintln!("insertion force: μ=0 {none:?}\nμ=0.1 {low:?}\nμ=0.3 {high:?}");
     assert!(
         (2.0..4.5).contains(&ratio),
         "ratio {ratio}: {low:?} {high:?}"
