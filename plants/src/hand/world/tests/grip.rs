@@ -49,6 +49,12 @@ fn with_friction_above_half_the_weight_per_tip_it_hangs_without_creep() {
         );
         assert!((c.normal_force_n - 0.3).abs() < 0.01, "{c:?}");
     }
+    // Action and reaction: at rest the tips carry exactly the weight between them.
+    let on_tips: nalgebra::Vector2<f64> = loads.iter().map(|l| l.force_on_tip_n).sum();
+    assert!(
+        (on_tips - Vector2::new(-MASS_KG * G, 0.0)).norm() < 1e-9,
+        "{on_tips}"
+    );
     // The sag that loaded the springs: half the weight over k_t.
     let sag = -settled.x;
     let expected = 0.5 * MASS_KG * G / 3000.0;
