@@ -7,6 +7,7 @@ mod human;
 mod probe;
 mod resting;
 mod rolling;
+mod sliding;
 mod slot;
 mod support;
 mod tracker;
