@@ -3,7 +3,7 @@
 //! [`deft_framework::form!`] next to its code) plus one line here.
 
 use deft_framework as fw;
-use deft_plants::{integrator, rig};
+use deft_plants::{hand, integrator, rig};
 use deft_primitives as prim;
 use deft_primitives::detect;
 
@@ -64,5 +64,6 @@ plant_vocabulary! {
     PlantChoice as "plant" {
         Integrator(integrator::IntegratorForm),
         FingerRig(rig::FingerRigForm),
+        PlanarHand(hand::PlanarHandForm),
     }
 }

@@ -20,6 +20,16 @@
 //!   contact with compliance, Coulomb stick and slip and rolling; table, slot, probe on a
 //!   force sensor, a human hand, an optical tracker.
 
+mod config;
 pub mod finger;
+mod form;
+mod plant;
+mod sensors;
 pub mod tip;
 pub mod world;
+
+pub use config::{Fingertips, PlanarHandConfig};
+pub use form::PlanarHandForm;
+pub use form::parts;
+pub use plant::{PlanarHand, PlanarHandError};
+pub use sensors::{HandSensors, TipForceSensorConfig, tool_state};

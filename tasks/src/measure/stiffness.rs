@@ -36,14 +36,21 @@ pub enum LoopQuantity {
 
 deft_framework::form_value!(LoopQuantity => "Stiffness | DeadBandStiffness | Friction");
 
-/// The probe's axis in the base frame: the direction of the largest probe force.
+/// The probe's axis in the base frame: the line of the largest probe force, pointing
+/// the way the probe first pushed (so the first reversal is at the largest force).
 fn probe_axis(rows: &[TraceRow]) -> Option<Vector3<f64>> {
-    let peak = rows
-        .iter()
-        .filter_map(|r| r.truth.probe_force_n)
-        .filter(|f| f.iter().all(|x| x.is_finite()))
-        .max_by(|a, b| a.norm().total_cmp(&b.norm()))?;
-    (peak.norm() > 0.0).then(|| peak.normalize())
+    let readings = || {
+        rows.iter()
+            .filter_map(|r| r.truth.probe_force_n)
+            .filter(|f| f.iter().all(|x| x.is_finite()))
+    };
+    let peak = readings().max_by(|a, b| a.norm().total_cmp(&b.norm()))?;
+    if peak.norm() == 0.0 {
+        return None;
+    }
+    let line = peak.normalize();
+    let first = readings().find(|f| f.dot(&line).abs() > 0.2 * peak.norm())?;
+    Some(line * first.dot(&line).signum())
 }
 
 /// (displacement, force) along the probe's axis for every row after `after_s` that has
