@@ -1,8 +1,9 @@
 //! The `deft` command-line program.
 
-mod batch;
 #[macro_use]
 mod output;
+mod analyze;
+mod batch;
 mod check;
 mod list;
 mod node_test;
@@ -91,6 +92,13 @@ enum Command {
         #[arg(long, value_name = "A..B")]
         seeds: Option<SeedRange>,
     },
+    /// Evaluate an analysis formula of chapter 5 (orientation uncertainty, stiffness
+    /// error, insertion force, minimum stiffness, fingertip gain). SI flags unless the
+    /// name says the unit.
+    Analyze {
+        #[command(subcommand)]
+        analysis: analyze::Analysis,
+    },
 }
 
 /// Runs `deft` with the process's arguments.
@@ -122,6 +130,7 @@ pub fn main() -> ExitCode {
             json,
             seeds,
         } => reproduce::reproduce(filter.as_deref(), json, seeds),
+        Command::Analyze { analysis } => analyze::analyze(analysis),
     };
     exit.into()
 }

@@ -1,0 +1,178 @@
+//! `deft analyze` end to end: the chapter-5 formulas print the thesis's numbers, and bad
+//! input is one line and exit 2, never a panic.
+
+mod common;
+
+use common::*;
+
+fn assert_bad(args: &[&str], mentions: &str) {
+    let out = deft(args);
+    assert_eq!(out.code, 2, "{args:?}: exit 2; stderr:\n{}", out.stderr);
+    assert!(out.stderr.starts_with("error: "), "{}", out.stderr);
+    assert!(
+        out.stderr.contains(mentions),
+        "{mentions:?} in {}",
+        out.stderr
+    );
+    assert!(!out.stderr.contains("panicked"), "{}", out.stderr);
+}
+
+#[test]
+fn orientation_uncertainty_of_tips_as_wide_as_the_object_is_15_to_20_degrees() {
+    let out = deft(&[
+        "analyze",
+        "orientation-uncertainty",
+        "--friction",
+        "1",
+        "--tip-radius",
+        "0.015",
+        "--width",
+        "0.015",
+    ]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert!(out.stdout.contains("ξ_max = ±18.43 deg"), "{}", out.stdout);
+}
+
+#[test]
+fn stiffness_error_prints_the_thesis_matrix() {
+    let out = deft(&[
+        "analyze",
+        "stiffness-error",
+        "--tip-radius",
+        "0.015",
+        "--width",
+        "0.02",
+        "--error-deg",
+        "5",
+    ]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert!(
+        out.stdout
+            .contains("[  0.131  -0.006   1.000   0.000]\n  [  0.000   0.044  -0.044   0.996]"),
+        "{}",
+        out.stdout
+    );
+}
+
+#[test]
+fn insertion_min_stiffness_and_tip_gain_print_their_values() {
+    let force = deft(&[
+        "analyze",
+        "insertion-force",
+        "--lateral-stiffness",
+        "400",
+        "--cc-to-tip",
+        "0.045",
+    ]);
+    assert_eq!(force.code, 0, "{}", force.stderr);
+    assert!(
+        force
+            .stdout
+            .contains("maximum insertion force (eq 5.21) = 0.6086 N"),
+        "{}",
+        force.stdout
+    );
+    let args = [
+        "analyze",
+        "min-stiffness",
+        "--friction-force",
+        "0.4",
+        "--clearance",
+        "1e-5",
+        "--chamfer",
+        "5e-4",
+        "--cc-to-tip",
+        "0.045",
+        "--position-error",
+        "1e-4",
+        "--angle-error-deg",
+    ];
+    let fits = deft(&[&args[..], &["0.1"]].concat());
+    assert_eq!(fits.code, 0, "{}", fits.stderr);
+    assert!(
+        fits.stdout.contains("k_x (eq 5.19) = 1207 N/m"),
+        "{}",
+        fits.stdout
+    );
+    // §5.5.3: 6° at 45 mm is far past a 0.5 mm chamfer: an answer, not bad input.
+    let fails = deft(&[&args[..], &["6"]].concat());
+    assert_eq!(fails.code, 1, "{}", fails.stderr);
+    assert!(
+        fails.stdout.contains("the insertion fails"),
+        "{}",
+        fails.stdout
+    );
+    let gain = deft(&[
+        "analyze",
+        "tip-gain",
+        "--stiffness",
+        "80000",
+        "--cc-height",
+        "0.04",
+        "--finger-spacing",
+        "0.02",
+        "--tip-gain-limit",
+        "20000",
+    ]);
+    assert_eq!(gain.code, 0, "{}", gain.stderr);
+    assert!(
+        gain.stdout.contains("k_tip (eq 5.8) = -1.600e5 N/m"),
+        "{}",
+        gain.stdout
+    );
+    assert!(gain.stdout.contains("= 10000 N/m"), "{}", gain.stdout);
+}
+
+#[test]
+fn bad_input_is_one_line_and_exit_2() {
+    let base = ["analyze", "orientation-uncertainty", "--friction"];
+    assert_bad(
+        &[
+            &base[..],
+            &["1", "--tip-radius", "-0.01", "--width", "0.02"],
+        ]
+        .concat(),
+        "--tip-radius: must not be negative",
+    );
+    assert_bad(
+        &[
+            &base[..],
+            &["NaN", "--tip-radius", "0.01", "--width", "0.02"],
+        ]
+        .concat(),
+        "--friction: must be a finite number",
+    );
+    assert_bad(
+        &[&base[..], &["1", "--tip-radius", "0", "--width", "0"]].concat(),
+        "no grasp",
+    );
+    assert_bad(
+        &[
+            "analyze",
+            "stiffness-error",
+            "--tip-radius",
+            "0.015",
+            "--width",
+            "0.02",
+            "--error-deg",
+            "inf",
+        ],
+        "--error-deg",
+    );
+    assert_bad(
+        &[
+            "analyze",
+            "insertion-force",
+            "--lateral-stiffness",
+            "400",
+            "--cc-to-tip",
+            "0.045",
+            "--hole-radius",
+            "0.006",
+        ],
+        "--hole-radius: must be larger than the peg radius",
+    );
+    assert_bad(&["analyze", "tip-gain", "--stiffness", "1"], "--cc-height");
+    let one_line = deft(&[&base[..], &["1", "--tip-radius", "-1", "--width", "1"]].concat());
+    assert_eq!(one_line.stderr.lines().count(), 1, "{}", one_line.stderr);
+}
