@@ -32,6 +32,9 @@ pub struct ThesisRow {
     pub figure: String,
     /// The scenario that measured it.
     pub scenario: String,
+    /// The plant it was measured on, as scenario files name it (`Integrator`,
+    /// `FingerRig`; `PlanarHand` for the chapter-5 analysis rows).
+    pub plant: String,
     /// What is compared.
     pub quantity: String,
     /// The thesis's value.
@@ -130,6 +133,7 @@ pub fn run(scenario: &mut LoadedScenario, seed: Option<u64>) -> RunReport {
             ThesisRow {
                 figure: row.figure.clone(),
                 scenario: scenario.spec.name.clone(),
+                plant: plant_name.to_owned(),
                 quantity: row.quantity.clone(),
                 thesis: row.thesis.clone(),
                 measured,

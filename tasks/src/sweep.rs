@@ -92,6 +92,8 @@ pub struct RowSpread {
     pub figure: String,
     /// The scenario that measured it.
     pub scenario: String,
+    /// The plant it was measured on, as scenario files name it.
+    pub plant: String,
     /// What is compared.
     pub quantity: String,
     /// The thesis's value.
@@ -153,6 +155,7 @@ impl RowSpread {
         RowSpread {
             figure: first.figure.clone(),
             scenario: first.scenario.clone(),
+            plant: first.plant.clone(),
             quantity: first.quantity.clone(),
             thesis: first.thesis.clone(),
             band: first.band.clone(),

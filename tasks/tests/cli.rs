@@ -459,7 +459,8 @@ fn reproduce_json_has_exactly_the_documented_keys() {
         assert_eq!(
             keys,
             [
-                "band", "figure", "measured", "open", "pass", "quantity", "scenario", "thesis"
+                "band", "figure", "measured", "open", "pass", "plant", "quantity", "scenario",
+                "thesis"
             ]
         );
         // A row out of its band must say why deft does not reproduce it yet.

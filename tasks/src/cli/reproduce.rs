@@ -51,12 +51,13 @@ fn table<const N: usize>(header: [&str; N], cells: &[[String; N]]) -> String {
 
 /// One run's rows: the thesis's value beside deft's.
 fn rows_table(rows: &[ThesisRow]) -> String {
-    let cells: Vec<[String; 7]> = rows
+    let cells: Vec<[String; 8]> = rows
         .iter()
         .map(|r| {
             [
                 r.figure.clone(),
                 r.scenario.clone(),
+                r.plant.clone(),
                 r.quantity.clone(),
                 r.thesis.clone(),
                 super::number(r.measured),
@@ -67,7 +68,7 @@ fn rows_table(rows: &[ThesisRow]) -> String {
         .collect();
     table(
         [
-            "figure", "scenario", "quantity", "thesis", "deft", "band", "result",
+            "figure", "scenario", "plant", "quantity", "thesis", "deft", "band", "result",
         ],
         &cells,
     )
@@ -75,12 +76,13 @@ fn rows_table(rows: &[ThesisRow]) -> String {
 
 /// A sweep's rows: pass count and spread of deft's value beside the thesis's.
 fn spreads_table(rows: &[RowSpread]) -> String {
-    let cells: Vec<[String; 10]> = rows
+    let cells: Vec<[String; 11]> = rows
         .iter()
         .map(|r| {
             [
                 r.figure.clone(),
                 r.scenario.clone(),
+                r.plant.clone(),
                 r.quantity.clone(),
                 r.thesis.clone(),
                 r.band.clone(),
@@ -94,8 +96,8 @@ fn spreads_table(rows: &[RowSpread]) -> String {
         .collect();
     table(
         [
-            "figure", "scenario", "quantity", "thesis", "band", "in band", "min", "median", "max",
-            "result",
+            "figure", "scenario", "plant", "quantity", "thesis", "band", "in band", "min",
+            "median", "max", "result",
         ],
         &cells,
     )
