@@ -7,6 +7,7 @@
 #[macro_use]
 mod vocabulary;
 
+pub mod analysis;
 pub mod build;
 pub mod check;
 pub mod cli;

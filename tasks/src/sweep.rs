@@ -139,6 +139,13 @@ impl RowSpread {
         }
     }
 
+    /// A row that does not depend on the seed (an analysis row): every seed of `seeds`
+    /// has its one value.
+    pub fn seed_independent(row: &ThesisRow, seeds: SeedRange) -> Self {
+        let per_seed: Vec<(u64, &ThesisRow)> = seeds.seeds().map(|s| (s, row)).collect();
+        RowSpread::of(row, &per_seed)
+    }
+
     /// The spread of one row from its value at each seed.
     fn of(first: &ThesisRow, per_seed: &[(u64, &ThesisRow)]) -> Self {
         let mut values: Vec<f64> = per_seed

@@ -176,3 +176,41 @@ fn bad_input_is_one_line_and_exit_2() {
     let one_line = deft(&[&base[..], &["1", "--tip-radius", "-1", "--width", "1"]].concat());
     assert_eq!(one_line.stderr.lines().count(), 1, "{}", one_line.stderr);
 }
+
+#[test]
+fn analysis_rows_appear_in_reproduce_as_text_json_and_over_seeds() {
+    let json = deft(&["reproduce", "chapter-5-analysis", "--json"]);
+    assert_eq!(json.code, 0, "{}", json.stderr);
+    let rows: Vec<serde_json::Value> = serde_json::from_str(&json.stdout).unwrap();
+    assert_eq!(rows.len(), 8, "{rows:?}");
+    for row in &rows {
+        assert_eq!(row["plant"], "PlanarHand", "{row}");
+        assert_eq!(row["pass"], true, "{row}");
+    }
+    let swept = deft(&[
+        "reproduce",
+        "chapter-5-analysis",
+        "--seeds",
+        "1..4",
+        "--json",
+    ]);
+    assert_eq!(swept.code, 0, "{}", swept.stderr);
+    let spreads: Vec<serde_json::Value> = serde_json::from_str(&swept.stdout).unwrap();
+    assert_eq!(spreads.len(), 8);
+    for (s, r) in spreads.iter().zip(&rows) {
+        assert_eq!((&s["seeds"], &s["passed"]), (&4.into(), &4.into()), "{s}");
+        assert_eq!(
+            (&s["min"], &s["max"]),
+            (&r["measured"], &r["measured"]),
+            "{s}"
+        );
+        assert_eq!(s["plant"], "PlanarHand");
+    }
+    let text = deft(&["reproduce", "Fig 5.10"]);
+    assert_eq!(text.code, 0, "{}", text.stderr);
+    assert!(
+        text.stdout.contains("PlanarHand") && text.stdout.contains("18.43"),
+        "{}",
+        text.stdout
+    );
+}

@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use super::Exit;
 use super::batch::{Progress, collect_scenarios, is_node_test, run_all};
+use crate::analysis::library_rows;
 use crate::evaluate::ThesisRow;
 use crate::sweep::{RowSpread, SeedRange, sweep};
 
@@ -134,9 +135,20 @@ pub fn reproduce(filter: Option<&str>, json: bool, seeds: Option<SeedRange>) -> 
         return Exit::BadInput;
     };
     let scenarios: Vec<_> = scenarios.into_iter().filter(|p| !is_node_test(p)).collect();
+    // Analysis rows (formulas, not runs) come after the scenarios' rows.
+    let analysis = match library_rows(&library) {
+        Ok(rows) => rows
+            .into_iter()
+            .filter(|r| matches(&r.figure, &r.scenario, filter))
+            .collect(),
+        Err((path, d)) => {
+            errln!("error in {}:\n{d}", path.display());
+            return Exit::BadInput;
+        }
+    };
     match seeds {
-        None => reproduce_once(&scenarios, filter, json),
-        Some(seeds) => reproduce_over(&scenarios, filter, json, seeds),
+        None => reproduce_once(&scenarios, analysis, filter, json),
+        Some(seeds) => reproduce_over(&scenarios, analysis, filter, json, seeds),
     }
 }
 
@@ -145,7 +157,12 @@ fn no_match(filter: Option<&str>) -> Exit {
     Exit::BadInput
 }
 
-fn reproduce_once(scenarios: &[PathBuf], filter: Option<&str>, json: bool) -> Exit {
+fn reproduce_once(
+    scenarios: &[PathBuf],
+    analysis: Vec<ThesisRow>,
+    filter: Option<&str>,
+    json: bool,
+) -> Exit {
     let mut rows = Vec::new();
     let mut bad_input = false;
     for (path, result) in scenarios.iter().zip(run_all(scenarios)) {
@@ -162,6 +179,7 @@ fn reproduce_once(scenarios: &[PathBuf], filter: Option<&str>, json: bool) -> Ex
             }
         }
     }
+    rows.extend(analysis);
     if rows.is_empty() && !bad_input {
         return no_match(filter);
     }
@@ -179,6 +197,7 @@ fn reproduce_once(scenarios: &[PathBuf], filter: Option<&str>, json: bool) -> Ex
 
 fn reproduce_over(
     scenarios: &[PathBuf],
+    analysis: Vec<ThesisRow>,
     filter: Option<&str>,
     json: bool,
     seeds: SeedRange,
@@ -190,6 +209,11 @@ fn reproduce_over(
         Ok(rows) => rows
             .into_iter()
             .filter(|r| matches(&r.figure, &r.scenario, filter))
+            .chain(
+                analysis
+                    .iter()
+                    .map(|r| RowSpread::seed_independent(r, seeds)),
+            )
             .collect(),
         Err((path, d)) => {
             errln!("error in {}:\n{d}", path.display());
