@@ -8,6 +8,8 @@
 //!   fingers' normal-force channel.
 //! - [`detect`]: contact, break-of-contact and slip detectors (§2.3–2.4).
 //! - [`measure`]: nodes that store what they measure for later nodes (`into:`).
+//! - [`analysis`]: the thesis's analysis formulas as functions (§2 transients; §5
+//!   fingertip gain, orientation uncertainty, stiffness error, insertion).
 //!
 //! Every primitive and detector declares its file form (`MoveToForm as "MoveTo"`, …,
 //! [`detect::ContactForm`], …) in its own file, with the field names, defaults, checks

@@ -135,7 +135,15 @@ fn stable_angle_for_ratio(mu: f64, tip_over_width: f64) -> f64 {
         // No friction: no stable tilt. Point tips: φ ≡ 0, the friction cone itself.
         return psi;
     }
-    let residual = |xi: f64| grasp_force_angle_rad(xi, tip_over_width, 1.0) + xi - psi;
+    if !tip_over_width.is_finite() {
+        // r_f/d overflowed (a huge tip on a vanishing width): flat jaws.
+        return 0.0;
+    }
+    // A residual that overflows to NaN counts as unstable: the answer errs small.
+    let residual = |xi: f64| {
+        let r = grasp_force_angle_rad(xi, tip_over_width, 1.0) + xi - psi;
+        if r.is_nan() { 0.0 } else { r }
+    };
     // residual(0) = −ψ < 0 and residual(ψ) ≥ 0: a crossing exists in (0, ψ].
     let at = |i: usize| psi * i as f64 / SCAN_POINTS as f64;
     let upper = (1..=SCAN_POINTS)
@@ -231,8 +239,11 @@ mod tests {
         let both_zero = max_stable_orientation_rad(1.0, 0.0, 0.0).unwrap_err();
         assert!(both_zero.to_string().contains("no grasp"), "{both_zero}");
         assert!(max_stable_orientation_for_ratio_rad(1.0, f64::NAN).is_err());
-        // Huge but finite inputs still give an angle in [0, atan μ].
+        // Huge but finite inputs still give an angle in [0, atan μ], flat jaws 0.
         let xi = max_stable_orientation_rad(1e300, 1e-300, 1e300).unwrap();
         assert!((0.0..=std::f64::consts::FRAC_PI_2).contains(&xi));
+        assert_eq!(max_stable_orientation_rad(1.0, 1e300, 1e-300), Ok(0.0));
+        let huge = max_stable_orientation_rad(1.0, f64::MAX, 1.0).unwrap();
+        assert!(huge < 1e-6, "{huge}");
     }
 }
