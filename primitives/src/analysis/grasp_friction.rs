@@ -230,6 +230,32 @@ mod tests {
         }
     }
 
+    /// Every finite input, however extreme, gives an error or an angle in `[0, atan μ]`.
+    #[test]
+    fn extreme_finite_inputs_give_an_angle_in_the_cone_or_an_error() {
+        let values = [
+            0.0,
+            1e-308,
+            1e-12,
+            0.5,
+            1.0,
+            3.0,
+            1e12,
+            1e308,
+            f64::MAX,
+            -1.0,
+        ];
+        for &mu in &values {
+            for &r_f in &values {
+                for &d in &values {
+                    if let Ok(xi) = max_stable_orientation_rad(mu, r_f, d) {
+                        assert!((0.0..=mu.atan()).contains(&xi), "{mu} {r_f} {d}: {xi}");
+                    }
+                }
+            }
+        }
+    }
+
     #[test]
     fn bad_input_is_refused_never_a_panic() {
         assert!(max_stable_orientation_rad(f64::NAN, 0.01, 0.01).is_err());
