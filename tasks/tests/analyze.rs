@@ -214,3 +214,41 @@ fn analysis_rows_appear_in_reproduce_as_text_json_and_over_seeds() {
         text.stdout
     );
 }
+
+#[test]
+fn deft_check_validates_an_analysis_file_with_located_errors() {
+    let shipped = "library/analysis/chapter5.analysis.ron";
+    let ok = deft(&["check", shipped]);
+    assert_eq!(ok.code, 0, "{}", ok.stderr);
+    assert!(
+        ok.stdout.contains("8 thesis rows, 8 in band"),
+        "{}",
+        ok.stdout
+    );
+    let text =
+        std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(shipped))
+            .unwrap();
+    let dir = scratch("analysis-check");
+    let (path, edited) = write_edited(
+        &dir,
+        "bad.analysis.ron",
+        &text,
+        "row: 3, column: 1",
+        "row: 9, column: 1",
+    );
+    let at = edited.find("row: 9").unwrap();
+    let bad = deft(&["check", path.to_str().unwrap()]);
+    let line = edited[..at].lines().count();
+    assert_eq!(bad.code, 2, "{}", bad.stderr);
+    assert!(
+        bad.stderr.contains("rows and columns are 1 to 4"),
+        "{}",
+        bad.stderr
+    );
+    assert!(
+        bad.stderr.contains(&format!("bad.analysis.ron:{line}:")),
+        "{}",
+        bad.stderr
+    );
+    assert!(!bad.stderr.contains("panicked"), "{}", bad.stderr);
+}

@@ -3,6 +3,7 @@
 use std::path::Path;
 
 use super::Exit;
+use crate::analysis::{ANALYSIS_SUFFIX, load_analysis, rows};
 use crate::load::{FileKind, sniff};
 use crate::registry::PlantChoice;
 use crate::scenario::{check_task, load_scenario};
@@ -20,8 +21,11 @@ fn describe(nodes: usize, phases: &[String]) -> String {
     }
 }
 
-/// Validates a task or scenario file.
+/// Validates a task, scenario or analysis file.
 pub fn check(path: &Path, plant_name: Option<&str>) -> Exit {
+    if path.to_string_lossy().ends_with(ANALYSIS_SUFFIX) {
+        return check_analysis(path);
+    }
     let kind = match SourceFile::load(path, MAX_SOURCE_BYTES).and_then(|f| sniff(&f)) {
         Ok(kind) => kind,
         Err(d) => {
@@ -111,6 +115,27 @@ pub fn check(path: &Path, plant_name: Option<&str>) -> Exit {
                     Exit::BadInput
                 }
             }
+        }
+    }
+}
+
+/// Validates an analysis file (`*.analysis.ron`) and says how many of its rows are in band.
+fn check_analysis(path: &Path) -> Exit {
+    match load_analysis(path) {
+        Ok(spec) => {
+            let rows = rows(&spec);
+            let in_band = rows.iter().filter(|r| r.pass).count();
+            outln!(
+                "ok: analysis `{}` in {}: {} thesis rows, {in_band} in band",
+                spec.name,
+                path.display(),
+                rows.len()
+            );
+            Exit::Ok
+        }
+        Err(d) => {
+            errln!("{d}");
+            Exit::BadInput
         }
     }
 }

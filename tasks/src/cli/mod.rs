@@ -63,7 +63,7 @@ enum Command {
         #[arg(long)]
         seed: Option<u64>,
     },
-    /// Validate a task or scenario file and say what it found.
+    /// Validate a task, scenario or analysis file and say what it found.
     Check {
         /// The file.
         file: PathBuf,
