@@ -10,6 +10,8 @@
 //! - [`stiffness`]: hold, move, rotate and release a grasped object under Cartesian
 //!   object stiffness control (§5.2).
 //! - [`measure`]: nodes that store what they measure for later nodes (`into:`).
+//! - [`analysis`]: the thesis's analysis formulas as functions (§2 transients; §5
+//!   fingertip gain, orientation uncertainty, stiffness error, insertion).
 //!
 //! Every primitive and detector declares its file form (`MoveToForm as "MoveTo"`, …,
 //! [`detect::ContactForm`], …) in its own file, with the field names, defaults, checks

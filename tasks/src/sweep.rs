@@ -92,6 +92,8 @@ pub struct RowSpread {
     pub figure: String,
     /// The scenario that measured it.
     pub scenario: String,
+    /// The plant it was measured on, as scenario files name it.
+    pub plant: String,
     /// What is compared.
     pub quantity: String,
     /// The thesis's value.
@@ -137,6 +139,13 @@ impl RowSpread {
         }
     }
 
+    /// A row that does not depend on the seed (an analysis row): every seed of `seeds`
+    /// has its one value.
+    pub fn seed_independent(row: &ThesisRow, seeds: SeedRange) -> Self {
+        let per_seed: Vec<(u64, &ThesisRow)> = seeds.seeds().map(|s| (s, row)).collect();
+        RowSpread::of(row, &per_seed)
+    }
+
     /// The spread of one row from its value at each seed.
     fn of(first: &ThesisRow, per_seed: &[(u64, &ThesisRow)]) -> Self {
         let mut values: Vec<f64> = per_seed
@@ -153,6 +162,7 @@ impl RowSpread {
         RowSpread {
             figure: first.figure.clone(),
             scenario: first.scenario.clone(),
+            plant: first.plant.clone(),
             quantity: first.quantity.clone(),
             thesis: first.thesis.clone(),
             band: first.band.clone(),

@@ -1,8 +1,9 @@
 //! The `deft` command-line program.
 
-mod batch;
 #[macro_use]
 mod output;
+mod analyze;
+mod batch;
 mod check;
 mod list;
 mod node_test;
@@ -62,7 +63,7 @@ enum Command {
         #[arg(long)]
         seed: Option<u64>,
     },
-    /// Validate a task or scenario file and say what it found.
+    /// Validate a task, scenario or analysis file and say what it found.
     Check {
         /// The file.
         file: PathBuf,
@@ -90,6 +91,13 @@ enum Command {
         /// least 99 % of its seeds are in band.
         #[arg(long, value_name = "A..B")]
         seeds: Option<SeedRange>,
+    },
+    /// Evaluate an analysis formula of chapter 5 (orientation uncertainty, stiffness
+    /// error, insertion force, minimum stiffness, fingertip gain). SI flags unless the
+    /// name says the unit.
+    Analyze {
+        #[command(subcommand)]
+        analysis: analyze::Analysis,
     },
 }
 
@@ -122,6 +130,7 @@ pub fn main() -> ExitCode {
             json,
             seeds,
         } => reproduce::reproduce(filter.as_deref(), json, seeds),
+        Command::Analyze { analysis } => analyze::analyze(analysis),
     };
     exit.into()
 }

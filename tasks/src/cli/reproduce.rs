@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use super::Exit;
 use super::batch::{Progress, collect_scenarios, is_node_test, run_all};
+use crate::analysis::library_rows;
 use crate::evaluate::ThesisRow;
 use crate::sweep::{RowSpread, SeedRange, sweep};
 
@@ -51,12 +52,13 @@ fn table<const N: usize>(header: [&str; N], cells: &[[String; N]]) -> String {
 
 /// One run's rows: the thesis's value beside deft's.
 fn rows_table(rows: &[ThesisRow]) -> String {
-    let cells: Vec<[String; 7]> = rows
+    let cells: Vec<[String; 8]> = rows
         .iter()
         .map(|r| {
             [
                 r.figure.clone(),
                 r.scenario.clone(),
+                r.plant.clone(),
                 r.quantity.clone(),
                 r.thesis.clone(),
                 super::number(r.measured),
@@ -67,7 +69,7 @@ fn rows_table(rows: &[ThesisRow]) -> String {
         .collect();
     table(
         [
-            "figure", "scenario", "quantity", "thesis", "deft", "band", "result",
+            "figure", "scenario", "plant", "quantity", "thesis", "deft", "band", "result",
         ],
         &cells,
     )
@@ -75,12 +77,13 @@ fn rows_table(rows: &[ThesisRow]) -> String {
 
 /// A sweep's rows: pass count and spread of deft's value beside the thesis's.
 fn spreads_table(rows: &[RowSpread]) -> String {
-    let cells: Vec<[String; 10]> = rows
+    let cells: Vec<[String; 11]> = rows
         .iter()
         .map(|r| {
             [
                 r.figure.clone(),
                 r.scenario.clone(),
+                r.plant.clone(),
                 r.quantity.clone(),
                 r.thesis.clone(),
                 r.band.clone(),
@@ -94,8 +97,8 @@ fn spreads_table(rows: &[RowSpread]) -> String {
         .collect();
     table(
         [
-            "figure", "scenario", "quantity", "thesis", "band", "in band", "min", "median", "max",
-            "result",
+            "figure", "scenario", "plant", "quantity", "thesis", "band", "in band", "min",
+            "median", "max", "result",
         ],
         &cells,
     )
@@ -132,9 +135,20 @@ pub fn reproduce(filter: Option<&str>, json: bool, seeds: Option<SeedRange>) -> 
         return Exit::BadInput;
     };
     let scenarios: Vec<_> = scenarios.into_iter().filter(|p| !is_node_test(p)).collect();
+    // Analysis rows (formulas, not runs) come after the scenarios' rows.
+    let analysis = match library_rows(&library) {
+        Ok(rows) => rows
+            .into_iter()
+            .filter(|r| matches(&r.figure, &r.scenario, filter))
+            .collect(),
+        Err((path, d)) => {
+            errln!("error in {}:\n{d}", path.display());
+            return Exit::BadInput;
+        }
+    };
     match seeds {
-        None => reproduce_once(&scenarios, filter, json),
-        Some(seeds) => reproduce_over(&scenarios, filter, json, seeds),
+        None => reproduce_once(&scenarios, analysis, filter, json),
+        Some(seeds) => reproduce_over(&scenarios, analysis, filter, json, seeds),
     }
 }
 
@@ -143,7 +157,12 @@ fn no_match(filter: Option<&str>) -> Exit {
     Exit::BadInput
 }
 
-fn reproduce_once(scenarios: &[PathBuf], filter: Option<&str>, json: bool) -> Exit {
+fn reproduce_once(
+    scenarios: &[PathBuf],
+    analysis: Vec<ThesisRow>,
+    filter: Option<&str>,
+    json: bool,
+) -> Exit {
     let mut rows = Vec::new();
     let mut bad_input = false;
     for (path, result) in scenarios.iter().zip(run_all(scenarios)) {
@@ -160,6 +179,7 @@ fn reproduce_once(scenarios: &[PathBuf], filter: Option<&str>, json: bool) -> Ex
             }
         }
     }
+    rows.extend(analysis);
     if rows.is_empty() && !bad_input {
         return no_match(filter);
     }
@@ -177,6 +197,7 @@ fn reproduce_once(scenarios: &[PathBuf], filter: Option<&str>, json: bool) -> Ex
 
 fn reproduce_over(
     scenarios: &[PathBuf],
+    analysis: Vec<ThesisRow>,
     filter: Option<&str>,
     json: bool,
     seeds: SeedRange,
@@ -188,6 +209,11 @@ fn reproduce_over(
         Ok(rows) => rows
             .into_iter()
             .filter(|r| matches(&r.figure, &r.scenario, filter))
+            .chain(
+                analysis
+                    .iter()
+                    .map(|r| RowSpread::seed_independent(r, seeds)),
+            )
             .collect(),
         Err((path, d)) => {
             errln!("error in {}:\n{d}", path.display());
