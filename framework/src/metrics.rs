@@ -64,7 +64,8 @@ impl Metrics {
             m.final_grasp_force_n =
                 t.contact_force_n.iter().sum::<f64>() / t.contact_force_n.len() as f64;
             if let (Some(a), Some(b)) = (first.truth.object_pose_in_base, t.object_pose_in_base) {
-                m.object_lift_m = b.translation.z - a.translation.z;
+                m.object_lift_m =
+                    (b.translation.vector - a.translation.vector).dot(&trace.up_in_base);
                 m.final_object_yaw_deg = b.rotation.euler_angles().2.to_degrees();
             }
         }

@@ -35,6 +35,9 @@ pub struct PlantSpec {
     pub physics_step_ns: Nanos,
     /// Control period: how often the task is ticked, ns.
     pub control_period_ns: Nanos,
+    /// Up in the base frame: the unit vector against gravity (how far an object was
+    /// lifted is measured along it).
+    pub up_in_base: Vector3<f64>,
 }
 
 impl PlantSpec {

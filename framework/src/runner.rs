@@ -95,6 +95,7 @@ impl<'a> Runner<'a> {
         let ticks = config.duration_ns.div_ceil(period_ns) as usize + 1;
         let mut trace = Trace::with_capacity(root.phase_names(), ticks);
         trace.stored_names = root.stored().into_iter().map(|(name, _)| name).collect();
+        trace.up_in_base = spec.up_in_base;
         let mut percepts = Percepts::default();
         plant.sense(&mut percepts);
         let log = TickLog::default();

@@ -44,6 +44,8 @@ pub struct Trace {
     pub phase_names: Vec<String>,
     /// Names of the task's stored values, indexed by slot.
     pub stored_names: Vec<String>,
+    /// The plant's up direction in its base frame ([`crate::PlantSpec::up_in_base`]).
+    pub up_in_base: nalgebra::Vector3<f64>,
     rows: Vec<TraceRow>,
 }
 
@@ -53,6 +55,7 @@ impl Trace {
         Trace {
             phase_names,
             stored_names: Vec::new(),
+            up_in_base: nalgebra::Vector3::z(),
             rows: Vec::with_capacity(ticks),
         }
     }

@@ -431,6 +431,7 @@ fn plant(sensors: &[SensorKind]) -> PlantSpec {
             .collect(),
         physics_step_ns: 1_000_000,
         control_period_ns: 1_000_000,
+        up_in_base: nalgebra::Vector3::z(),
     }
 }
 

@@ -194,16 +194,40 @@ pub fn metric(m: &MetricSpec, metrics: &Metrics, trace: &Trace) -> f64 {
             localization::error_m(rows, s.method, s.statistic, window)
         }
         MetricSpec::ProbeLoop(s) => stiffness::probe_loop(rows, s.quantity, s.after),
-        MetricSpec::PeakEnvironmentForce(w) => {
-            peak_after(rows, w.after, |r| r.truth.environment_force_n.norm())
-        }
-        MetricSpec::PeakObjectYaw(w) => peak_after(rows, w.after, |r| {
+        MetricSpec::PeakEnvironmentForce(w) => peak_after(window(rows, trace, w), w.after, |r| {
+            r.truth.environment_force_n.norm()
+        }),
+        MetricSpec::PeakObjectYaw(w) => peak_after(window(rows, trace, w), w.after, |r| {
             r.truth
                 .object_pose_in_base
                 .map_or(f64::NAN, |p| p.rotation.euler_angles().2.to_degrees().abs())
         }),
+        MetricSpec::ObjectYawAtPhase(name) => {
+            let index = trace.phase_names.iter().position(|n| n == name);
+            rows.iter()
+                .find(|r| index.is_some() && r.phase.map(usize::from) == index)
+                .and_then(|r| r.truth.object_pose_in_base)
+                .map_or(f64::NAN, |p| p.rotation.euler_angles().2.to_degrees().abs())
+        }
         MetricSpec::Ratio(a, b) => metric(a, metrics, trace) / metric(b, metrics, trace),
     }
+}
+
+/// The rows before the window's `until_phase` is first entered (all of them for "").
+fn window<'a>(
+    rows: &'a [deft_framework::TraceRow],
+    trace: &Trace,
+    w: &crate::spec::PeakAfterSpec,
+) -> &'a [deft_framework::TraceRow] {
+    if w.until_phase.is_empty() {
+        return rows;
+    }
+    let index = trace.phase_names.iter().position(|n| *n == w.until_phase);
+    let end = rows
+        .iter()
+        .position(|r| index.is_some() && r.phase.map(usize::from) == index)
+        .unwrap_or(rows.len());
+    &rows[..end]
 }
 
 /// The largest finite `value` of the rows from `after_s` on (NaN if none).

@@ -258,6 +258,7 @@ impl NoisyIntegrator {
             .to_vec(),
             physics_step_ns: Self::PHYSICS_STEP_NS,
             control_period_ns: Self::CONTROL_PERIOD_NS,
+            up_in_base: nalgebra::Vector3::z(),
         };
         NoisyIntegrator {
             spec,

@@ -96,6 +96,7 @@ impl PlanarHand {
             sensors: sensors.specs(),
             physics_step_ns: config.physics_step_ns,
             control_period_ns: config.control_period_ns,
+            up_in_base: nalgebra::Vector3::x(),
         };
         let mut plant = PlanarHand {
             hand: Hand::new(&config.hand, [surface.radius_m; N_FINGERS]),

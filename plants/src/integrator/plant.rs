@@ -47,6 +47,7 @@ impl IntegratorPlant {
             sensors: sensors.specs(),
             physics_step_ns: config.physics_step_ns,
             control_period_ns: config.control_period_ns,
+            up_in_base: nalgebra::Vector3::z(),
         };
         let mut plant = IntegratorPlant {
             config,

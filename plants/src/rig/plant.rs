@@ -70,6 +70,7 @@ impl FingerRig {
             sensors,
             physics_step_ns: config.physics_step_ns,
             control_period_ns: config.control_period_ns,
+            up_in_base: nalgebra::Vector3::z(),
         };
         let mut rig = FingerRig {
             config,

@@ -110,6 +110,9 @@ pub enum MetricSpec {
     /// Peak |yaw| of the object after `after` seconds, degrees (a peg tipped by the
     /// first finger to touch it, Fig 5.12).
     PeakObjectYaw(PeakAfterSpec),
+    /// |Yaw| of the object when the named phase was first entered, degrees (where a
+    /// tipped peg settled once grasped, Fig 5.12): `ObjectYawAtPhase("lift")`.
+    ObjectYawAtPhase(String),
     /// One metric over another: `Ratio(SignalToNoise(...), SignalToNoise(...))`.
     Ratio(Box<MetricSpec>, Box<MetricSpec>),
 }
@@ -128,11 +131,14 @@ deft_framework::form! {
 }
 
 deft_framework::form! {
-    /// A window that starts `after` seconds into the run.
+    /// A window that starts `after` seconds into the run and ends when the phase
+    /// `until_phase` is first entered (`""`: at the end of the run).
     PeakAfterSpec as "PeakAfter" {
         /// Start of the window, s.
         #[check(non_negative)]
         after: f64 = 0.0,
+        /// The phase whose entry ends the window (`""`: the run's end).
+        until_phase: String = String::new(),
     }
 }
 
