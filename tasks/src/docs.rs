@@ -164,15 +164,15 @@ pub fn metrics() -> Vec<ItemDoc> {
         ProbeLoopSpec::DOC,
         ItemDoc {
             name: "PeakEnvironmentForce",
-            syntax: Some("PeakEnvironmentForce(after: 0.0, until_phase: \"\")"),
+            syntax: Some("PeakEnvironmentForce(after: 0.0, from_phase: \"\", until_phase: \"\")"),
             doc: "Peak magnitude of the force the surroundings (table, slot) put on the \
-                  object after `after` s, N (a peg's insertion force, Fig 5.16-5.17).",
+                  object in the window, N (a peg's insertion force, Fig 5.16-5.17).",
             ..PeakAfterSpec::DOC
         },
         ItemDoc {
             name: "PeakObjectYaw",
-            syntax: Some("PeakObjectYaw(after: 0.0, until_phase: \"\")"),
-            doc: "Peak |yaw| of the object after `after` s, degrees (a peg tipped by the \
+            syntax: Some("PeakObjectYaw(after: 0.0, from_phase: \"\", until_phase: \"\")"),
+            doc: "Peak |yaw| of the object in the window, degrees (a peg tipped by the \
                   first finger to touch it, Fig 5.12).",
             ..PeakAfterSpec::DOC
         },

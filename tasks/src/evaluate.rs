@@ -213,21 +213,28 @@ pub fn metric(m: &MetricSpec, metrics: &Metrics, trace: &Trace) -> f64 {
     }
 }
 
-/// The rows before the window's `until_phase` is first entered (all of them for "").
+/// The rows from the window's `from_phase` first being entered (the first row for "")
+/// to just before `until_phase` is (the last row for ""). A named phase never entered
+/// leaves the window empty at the start, open at the end.
 fn window<'a>(
     rows: &'a [deft_framework::TraceRow],
     trace: &Trace,
     w: &crate::spec::PeakAfterSpec,
 ) -> &'a [deft_framework::TraceRow] {
-    if w.until_phase.is_empty() {
-        return rows;
-    }
-    let index = trace.phase_names.iter().position(|n| *n == w.until_phase);
-    let end = rows
-        .iter()
-        .position(|r| index.is_some() && r.phase.map(usize::from) == index)
-        .unwrap_or(rows.len());
-    &rows[..end]
+    let entry = |name: &str| {
+        let index = trace.phase_names.iter().position(|n| n == name);
+        rows.iter()
+            .position(|r| index.is_some() && r.phase.map(usize::from) == index)
+    };
+    let start = match w.from_phase.as_str() {
+        "" => 0,
+        name => entry(name).unwrap_or(rows.len()),
+    };
+    let end = match w.until_phase.as_str() {
+        "" => rows.len(),
+        name => entry(name).unwrap_or(rows.len()),
+    };
+    &rows[start..end.max(start)]
 }
 
 /// The largest finite `value` of the rows from `after_s` on (NaN if none).

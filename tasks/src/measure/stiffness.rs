@@ -120,6 +120,13 @@ fn full_sweep(samples: &[(f64, f64)]) -> &[(f64, f64)] {
 /// Fewest samples a segment of the two-segment fit may have.
 const MIN_SEGMENT: usize = 3;
 
+/// How much steeper than the rest the start of a sweep must be to count as a dead band:
+/// below this the two segments are one line bent by noise.
+const MIN_DEAD_BAND_RATIO: f64 = 1.5;
+
+/// Least fraction of the sweep's force range each segment must span.
+const MIN_SPAN: f64 = 0.05;
+
 /// The loop's numbers.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LoopFit {
@@ -138,14 +145,31 @@ pub fn fit_loop(samples: &[(f64, f64)]) -> Option<LoopFit> {
     if sweep.len() < 2 * MIN_SEGMENT {
         return None;
     }
-    // The breakpoint with the least total squared residual of the two lines.
+    // The breakpoint with the least total squared residual of the two lines, each line
+    // spanning a real part of the sweep's force (not a few samples at its end).
+    let span = sweep[0].1 - sweep[sweep.len() - 1].1;
+    let spans = |k: usize| {
+        let at = sweep[k - 1].1;
+        sweep[0].1 - at >= MIN_SPAN * span && at - sweep[sweep.len() - 1].1 >= MIN_SPAN * span
+    };
     let (k, dead_band, beyond, _) = (MIN_SEGMENT..=sweep.len() - MIN_SEGMENT)
+        .filter(|&k| spans(k))
         .filter_map(|k| {
             let (s1, _, r1) = line_fit(&sweep[..k])?;
             let (s2, _, r2) = line_fit(&sweep[k - 1..])?;
             Some((k, s1, s2, r1 + r2))
         })
         .min_by(|a, b| a.3.total_cmp(&b.3))?;
+    if dead_band < MIN_DEAD_BAND_RATIO * beyond {
+        // No steeper start to the sweep: the loop has no dead band (no friction) and
+        // the sweep is one line.
+        let (slope, ..) = line_fit(sweep)?;
+        return Some(LoopFit {
+            stiffness_n_m: slope,
+            dead_band_stiffness_n_m: f64::NAN,
+            friction_n: 0.0,
+        });
+    }
     Some(LoopFit {
         stiffness_n_m: beyond,
         dead_band_stiffness_n_m: dead_band,
@@ -206,6 +230,18 @@ mod tests {
             "{fit:?}"
         );
         assert!((fit.friction_n - 0.1).abs() < 0.005, "{fit:?}");
+    }
+
+    #[test]
+    fn a_loop_without_friction_is_one_line() {
+        let fit = fit_loop(&loop_points(240.0, 0.0, 2430.0, 1.0)).unwrap();
+        let series = 1.0 / (1.0 / 240.0 + 1.0 / 2430.0);
+        assert!(
+            (fit.stiffness_n_m - series).abs() < 0.01 * series,
+            "{fit:?}"
+        );
+        assert_eq!(fit.friction_n, 0.0);
+        assert!(fit.dead_band_stiffness_n_m.is_nan());
     }
 
     #[test]

@@ -104,11 +104,11 @@ pub enum MetricSpec {
     LocalizationError(LocalizationSpec),
     /// See [`ProbeLoopSpec`].
     ProbeLoop(ProbeLoopSpec),
-    /// Peak magnitude of the force the surroundings (table, slot) put on the object, N
-    /// (the insertion force of a peg, Fig 5.16–5.17), after `after` seconds.
+    /// Peak magnitude of the force the surroundings (table, slot) put on the object in
+    /// the window, N (the insertion force of a peg, Fig 5.16–5.17).
     PeakEnvironmentForce(PeakAfterSpec),
-    /// Peak |yaw| of the object after `after` seconds, degrees (a peg tipped by the
-    /// first finger to touch it, Fig 5.12).
+    /// Peak |yaw| of the object in the window, degrees (a peg tipped by the first finger
+    /// to touch it, Fig 5.12).
     PeakObjectYaw(PeakAfterSpec),
     /// |Yaw| of the object when the named phase was first entered, degrees (where a
     /// tipped peg settled once grasped, Fig 5.12): `ObjectYawAtPhase("lift")`.
@@ -131,12 +131,15 @@ deft_framework::form! {
 }
 
 deft_framework::form! {
-    /// A window that starts `after` seconds into the run and ends when the phase
-    /// `until_phase` is first entered (`""`: at the end of the run).
+    /// A window that starts `after` seconds into the run or when the phase
+    /// `from_phase` is first entered, whichever is later, and ends when `until_phase` is
+    /// first entered (`""`: no phase bounds the window on that side).
     PeakAfterSpec as "PeakAfter" {
         /// Start of the window, s.
         #[check(non_negative)]
         after: f64 = 0.0,
+        /// The phase whose entry starts the window (`""`: the run's start).
+        from_phase: String = String::new(),
         /// The phase whose entry ends the window (`""`: the run's end).
         until_phase: String = String::new(),
     }

@@ -1,0 +1,122 @@
+//! The planar hand's chapter-5 scenarios end to end (NUMBERS.md §5), for seeds 1–5, and
+//! with the physics behind each row removed or reversed: the rows must come out of the
+//! joint friction, the first finger's push and the grasp model, not out of the metric.
+
+use deft_framework::Outcome;
+use deft_tasks::evaluate::{RunReport, run};
+use deft_tasks::scenario::load_scenario;
+
+/// Runs shipped scenario `file` at `seed` with `edits` (text replacements) applied.
+fn run_with(file: &str, seed: u64, edits: &[(&str, &str)]) -> RunReport {
+    let path = deft_tests::library(file);
+    let mut text = std::fs::read_to_string(&path).unwrap();
+    for (from, to) in edits {
+        assert!(text.contains(from), "{file} has no `{from}`");
+        text = text.replacen(from, to, 1);
+    }
+    let dir = path.parent().unwrap().to_string_lossy().into_owned();
+    text = text.replace("task: \"", &format!("task: \"{dir}/"));
+    let name = file.replace('/', "_");
+    let out = std::env::temp_dir().join(format!(
+        "planar_hand_{}_{seed}_{}_{name}",
+        std::process::id(),
+        edits.len()
+    ));
+    std::fs::write(&out, text).unwrap();
+    let mut s = load_scenario(&out).unwrap_or_else(|d| panic!("{file} loads:\n{d}"));
+    let report = run(&mut s, Some(seed));
+    assert_eq!(report.outcome, Outcome::Succeeded, "{file} seed {seed}");
+    report
+}
+
+/// The value of the row whose quantity starts with `quantity`.
+fn row(report: &RunReport, quantity: &str) -> f64 {
+    report
+        .thesis_rows
+        .iter()
+        .find(|r| r.quantity.starts_with(quantity))
+        .unwrap_or_else(|| panic!("no row `{quantity}`"))
+        .measured
+}
+
+const MIN: &str = "hand/min_stiffness.scenario.ron";
+const ADDED: &str = "hand/min_stiffness_added_friction.scenario.ron";
+const NO_TOUCH: &str = "hand/peg_tip_no_touch.scenario.ron";
+const TOUCH: &str = "hand/peg_tip_touch.scenario.ron";
+
+#[test]
+fn fig_5_4_the_loop_is_the_joints_friction_around_the_commanded_stiffness() {
+    for seed in 1..=5 {
+        let low = run_with(MIN, seed, &[]);
+        let k = row(&low, "stiffness beyond");
+        // NUMBERS §5: 240 N/m ± 25 % (200 commanded, in series with the tips' rubber).
+        assert!((180.0..=300.0).contains(&k), "seed {seed}: {k}");
+        let high = run_with(ADDED, seed, &[]);
+        let friction = row(&high, "friction at the object");
+        assert!((0.6..=1.0).contains(&friction), "seed {seed}: {friction}");
+        // The low-friction loop is narrower (2 × 0.1 N against 2 × 0.4 N of joint
+        // friction); its dead band is too short to size at the trace's 100 Hz on every
+        // seed (docs/thesis-bands.md, Discrepancies 15), so only the order is held.
+        let low_friction = row(&low, "friction at the object");
+        assert!(
+            low_friction < 0.5 * friction,
+            "seed {seed}: {low_friction} vs {friction}"
+        );
+    }
+}
+
+#[test]
+fn fig_5_4_without_joint_friction_the_loop_closes() {
+    let report = run_with(
+        ADDED,
+        1,
+        &[("joint_friction: 0.4,", "joint_friction: 0.0,")],
+    );
+    let friction = row(&report, "friction at the object");
+    assert!(
+        friction < 0.05,
+        "a frictionless hand still shows {friction} N"
+    );
+}
+
+#[test]
+fn fig_5_12_13_the_tip_persists_without_touch_and_is_rolled_out_with_it() {
+    for seed in 1..=5 {
+        let blind = run_with(NO_TOUCH, seed, &[]);
+        let tip = row(&blind, "peg tipped");
+        let settled = row(&blind, "peg angle once grasped");
+        let error = row(&blind, "final orientation error");
+        assert!((7.0..=28.0).contains(&tip), "seed {seed}: tip {tip}");
+        assert!(
+            (3.3..=13.0).contains(&settled),
+            "seed {seed}: settled {settled}"
+        );
+        // The grasp rolls the peg back some of the way, into the friction cones.
+        assert!(settled < tip, "seed {seed}: {settled} ≥ {tip}");
+        assert!(error >= 4.0, "seed {seed}: error {error}");
+        let seeing = run_with(TOUCH, seed, &[]);
+        let error = row(&seeing, "final orientation error");
+        assert!(error.abs() <= 1.5, "seed {seed}: error with touch {error}");
+    }
+}
+
+#[test]
+fn fig_5_12_a_centred_peg_is_not_tipped() {
+    let report = run_with(NO_TOUCH, 1, &[("OnTable(y: -0.009)", "OnTable(y: 0.0)")]);
+    let tip = row(&report, "peg tipped");
+    assert!(tip < 2.0, "a centred peg tipped {tip}°");
+}
+
+#[test]
+fn fig_5_13_without_the_touch_model_the_error_is_back() {
+    let report = run_with(
+        TOUCH,
+        1,
+        &[(
+            "task: \"grasp_lift_rotate_touch.task.ron\"",
+            "task: \"grasp_lift_rotate.task.ron\"",
+        )],
+    );
+    let error = row(&report, "final orientation error");
+    assert!(error.abs() > 4.0, "blind, the error is only {error}°");
+}
