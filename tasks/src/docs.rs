@@ -347,7 +347,7 @@ pub fn sections() -> Vec<Section> {
         },
         Section {
             title: "Objects and fixtures",
-            intro: "The integrator plant's `object:`; the finger rig's `fixture:` and its motion programs.",
+            intro: "The integrator plant's `object:`; the finger rig's `fixture:` and its motion programs; the planar hand's `object:`, `start:`, `table:`, `slot:`, `probe:` and `human:`.",
             items: PlantChoice::parts(),
         },
         Section {

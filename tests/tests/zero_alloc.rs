@@ -46,6 +46,10 @@ fn a_control_tick_allocates_nothing_after_start_up() {
         "sensing/pin_translation.scenario.ron",
         // Stored values: measured, written, read at a phase's start, traced.
         "touch_yaw_and_grasp.scenario.ron",
+        // The planar hand: its servo, the world's contact solve, the probe, the human
+        // hand; then tactile arrays and object stiffness with a touch grasp model.
+        "hand/min_stiffness.scenario.ron",
+        "hand/peg_tip_touch.scenario.ron",
     ] {
         let (allocations, ticks, outcome) = allocations_per_run(file);
         assert_eq!(outcome, deft_framework::Outcome::Succeeded, "{file}");

@@ -1,6 +1,7 @@
 //! The plants' scenario-file forms: read from RON text as the loader reads them, with
 //! their defaults and range checks, and mapped onto the plants they build.
 
+mod hand;
 mod integrator;
 mod rig;
 

@@ -11,6 +11,18 @@ fn ron_default(default: &str) -> String {
         "Vec::new()" => "[]".into(),
         "String::new()" => "\"\"".into(),
         d if d.starts_with("Some(ObjectForm::Box(") => "Box() (all defaults)".into(),
+        // An enum variant or an option holding a nested form at its defaults
+        // (`HandObjectForm::Block(BlockForm::default())`, `Some(TableForm::default())`):
+        // the variant, or the form's name, with no fields.
+        d if d.ends_with("::default())") || d.ends_with("::default()))") => {
+            let head = d.trim_start_matches("Some(");
+            let head = head.split("::default()").next().unwrap_or(head);
+            let name = match head.split_once('(') {
+                Some((variant, _)) => variant.rsplit("::").next().unwrap_or(variant),
+                None => head.trim_end_matches("Form"),
+            };
+            format!("{name}() (all defaults)")
+        }
         // A nested form at its own defaults (`ForceSensorForm::default()`).
         d if d.ends_with("::default()") => "(every field at its default)".into(),
         d => d.rsplit("::").next().unwrap_or(d).into(),
