@@ -120,3 +120,16 @@ fn fig_5_13_without_the_touch_model_the_error_is_back() {
     let error = row(&report, "final orientation error");
     assert!(error.abs() > 4.0, "blind, the error is only {error}°");
 }
+
+#[test]
+fn fig_5_16_a_slot_off_by_more_than_chamfer_and_clearance_stops_the_peg() {
+    let file = "hand/peg_insertion.scenario.ron";
+    let travel = |mouth: &str| {
+        let report = run_with(file, 1, &[("mouth: (-0.055, 0.0)", mouth)]);
+        row(&report, "peg travel")
+    };
+    // 0.3 mm off: the 0.5 mm chamfer guides the peg in (eq 5.17 holds).
+    assert!(travel("mouth: (-0.055, 0.0003)") <= -0.015);
+    // 1 mm off: more than chamfer and clearance, the tip lands on the wall.
+    assert!(travel("mouth: (-0.055, 0.001)") > -0.012);
+}
