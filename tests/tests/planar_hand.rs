@@ -133,3 +133,22 @@ fn fig_5_16_a_slot_off_by_more_than_chamfer_and_clearance_stops_the_peg() {
     // 1 mm off: more than chamfer and clearance, the tip lands on the wall.
     assert!(travel("mouth: (-0.055, 0.001)") > -0.012);
 }
+
+#[test]
+fn fig_5_18_touch_inserts_a_peg_handed_over_at_6_degrees_and_the_blind_hand_does_not() {
+    for seed in 1..=5 {
+        let seeing = run_with("hand/handoff_insert_touch.scenario.ron", seed, &[]);
+        let travel = row(&seeing, "peg travel");
+        assert!(travel <= -0.015, "seed {seed}: with touch {travel}");
+        let blind = run_with("hand/handoff_insert_no_touch.scenario.ron", seed, &[]);
+        let travel = row(&blind, "peg travel");
+        assert!(travel >= -0.012, "seed {seed}: without touch {travel}");
+    }
+    // Handed over upright, the blind hand inserts too: the failure is the 6° angle.
+    let upright = run_with(
+        "hand/handoff_insert_no_touch.scenario.ron",
+        1,
+        &[("pose: (0.0, 0.0, 6.0)", "pose: (0.0, 0.0, 0.0)")],
+    );
+    assert!(row(&upright, "peg travel") <= -0.015);
+}

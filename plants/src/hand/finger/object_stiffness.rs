@@ -175,6 +175,8 @@ pub struct ObjectStiffnessServo {
     pub line_yaw_reference_rad: f64,
     /// The last estimate, for traces and tests.
     pub estimate: Option<GraspEstimate>,
+    /// The centre of compliance the desired pose is a pose of, object frame, m.
+    pub cc_in_object_m: Vector2<f64>,
 }
 
 impl ObjectStiffnessServo {
@@ -186,14 +188,27 @@ impl ObjectStiffnessServo {
         tip_radius_m: &[f64; 2],
     ) {
         self.take_model(&params.grasp_model, measured, tip_radius_m);
+        self.cc_in_object_m = finite_or_zero(params.centre_of_compliance_m);
         let e = estimate(
             measured,
             tip_radius_m,
             &self.model,
-            finite_or_zero(params.centre_of_compliance_m),
+            self.cc_in_object_m,
             self.line_yaw_reference_rad,
         );
         self.desired = e.pose;
+    }
+
+    /// Moves the centre of compliance to `cc_in_object_m` without moving the desired
+    /// object pose: the desired pose is re-expressed at the new CC (a task that hands
+    /// over from a CC between the fingers to one at a peg's tip does not see a step in
+    /// its set-point).
+    fn move_cc(&mut self, cc_in_object_m: Vector2<f64>) {
+        let shift = cc_in_object_m - self.cc_in_object_m;
+        let (s, c) = self.desired.z.sin_cos();
+        self.desired.x += c * shift.x - s * shift.y;
+        self.desired.y += s * shift.x + c * shift.y;
+        self.cc_in_object_m = cc_in_object_m;
     }
 
     fn take_model(
@@ -220,6 +235,10 @@ impl ObjectStiffnessServo {
             // A new model (e.g. a tactile update): the estimate moves, the desired pose
             // stays, so the controller acts on what it has just learned.
             self.take_model(&params.grasp_model, measured, tip_radius_m);
+        }
+        let cc = finite_or_zero(params.centre_of_compliance_m);
+        if cc != self.cc_in_object_m {
+            self.move_cc(cc);
         }
         let axis = |a: Axis| {
             let v = command.velocity[a.index()];
