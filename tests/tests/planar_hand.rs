@@ -4,26 +4,10 @@
 
 use deft_framework::Outcome;
 use deft_tasks::evaluate::{RunReport, run};
-use deft_tasks::scenario::load_scenario;
 
 /// Runs shipped scenario `file` at `seed` with `edits` (text replacements) applied.
 fn run_with(file: &str, seed: u64, edits: &[(&str, &str)]) -> RunReport {
-    let path = deft_tests::library(file);
-    let mut text = std::fs::read_to_string(&path).unwrap();
-    for (from, to) in edits {
-        assert!(text.contains(from), "{file} has no `{from}`");
-        text = text.replacen(from, to, 1);
-    }
-    let dir = path.parent().unwrap().to_string_lossy().into_owned();
-    text = text.replace("task: \"", &format!("task: \"{dir}/"));
-    let name = file.replace('/', "_");
-    let out = std::env::temp_dir().join(format!(
-        "planar_hand_{}_{seed}_{}_{name}",
-        std::process::id(),
-        edits.len()
-    ));
-    std::fs::write(&out, text).unwrap();
-    let mut s = load_scenario(&out).unwrap_or_else(|d| panic!("{file} loads:\n{d}"));
+    let mut s = deft_tests::scenario_with(file, edits);
     let report = run(&mut s, Some(seed));
     assert_eq!(report.outcome, Outcome::Succeeded, "{file} seed {seed}");
     report

@@ -5,7 +5,6 @@
 use deft_framework::Outcome;
 use deft_tasks::evaluate::run;
 use deft_tasks::measure::localization::{Method, Statistic, Window, error_m};
-use deft_tasks::scenario::load_scenario;
 
 /// The array with none of its imperfections: linear (a saturation pressure far above
 /// any load), drift-free, on its exact grid, read all at once, without creep.
@@ -16,19 +15,7 @@ const PERFECT_ARRAY: &str = "array: Array(air_saturation: 1.0e12, air_saturation
 /// Runs shipped scenario `file` with `edits` (text replacements) applied to it, and
 /// returns each array method's (RMS, peak) error, m.
 fn errors_with(file: &str, edits: &[(&str, &str)]) -> [(f64, f64); 3] {
-    let path = deft_tests::library(file);
-    let mut text = std::fs::read_to_string(&path).unwrap();
-    for (from, to) in edits {
-        assert!(text.contains(from), "{file} has no `{from}`");
-        text = text.replacen(from, to, 1);
-    }
-    // The task is found next to the scenario: name it by its full path.
-    let dir = path.parent().unwrap().to_string_lossy().into_owned();
-    text = text.replace("task: \"", &format!("task: \"{dir}/"));
-    let name = file.replace('/', "_");
-    let out = std::env::temp_dir().join(format!("tactile_removed_{}_{name}", std::process::id()));
-    std::fs::write(&out, text).unwrap();
-    let mut s = load_scenario(&out).unwrap_or_else(|d| panic!("{file} loads:\n{d}"));
+    let mut s = deft_tests::scenario_with(file, edits);
     let report = run(&mut s, None);
     assert_eq!(report.outcome, Outcome::Succeeded, "{file}");
     let rows = report.trace.rows();
