@@ -63,6 +63,28 @@ deft_framework::form_enum! {
         StiffnessError(StiffnessErrorForm),
         InsertionForceShape(InsertionForceShapeForm),
         MinStiffnessFrictionScaling(MinStiffnessScalingForm),
+        CcStiffnessProduct(CcStiffnessProductForm),
+    }
+}
+
+deft_framework::form! {
+    /// Fig 5.6, a study on the simulated planar hand (not a formula): for each CC distance
+    /// below the fingers, the largest lateral stiffness the hand holds a block steadily
+    /// with (object slower than 1 mm/s, bisection between `bounds`); the value is the
+    /// largest relative deviation of `k_max · r_C1` from its mean (see
+    /// [`crate::cc_sweep`]).
+    CcStiffnessProductForm as "CcStiffnessProduct" {
+        /// CC distances below the fingers, m, increasing.
+        #[check(increasing)]
+        cc_distances: Vec<f64>,
+        /// Lateral damping at the CC, N·s/m.
+        #[check(non_negative)]
+        damping: f64 = 10.0,
+        /// Stiffness bounds of the search, N/m (0 < low < high).
+        #[check(ordered_bounds)]
+        bounds: (f64, f64) = (500.0, 100000.0),
+        /// Seed of the runs.
+        seed: u64 = 1,
     }
 }
 
@@ -159,6 +181,17 @@ deft_framework::form! {
     }
 }
 
+fn ordered_bounds(name: &'static str, b: &(f64, f64)) -> Result<(), FormError> {
+    if 0.0 < b.0 && b.0 < b.1 {
+        Ok(())
+    } else {
+        Err(FormError::new(format!(
+            "`{name}` must be (low, high) with 0 < low < high, got ({}, {})",
+            b.0, b.1
+        )))
+    }
+}
+
 fn one_to_four(_: &'static str, i: &u8) -> Result<(), FormError> {
     if (1..=4).contains(i) {
         Ok(())
@@ -211,6 +244,9 @@ impl AnalysisMetric {
                     [(usize::from(m.row) - 1, usize::from(m.column) - 1)]
             }),
             AnalysisMetric::InsertionForceShape(m) => insertion_shape(m),
+            AnalysisMetric::CcStiffnessProduct(m) => {
+                crate::cc_sweep::product_spread(&m.cc_distances, m.damping, m.bounds, m.seed)
+            }
             AnalysisMetric::MinStiffnessFrictionScaling(m) => {
                 let k = |f| {
                     insertion::min_lateral_stiffness_n_per_m(

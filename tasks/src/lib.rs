@@ -9,6 +9,7 @@ mod vocabulary;
 
 pub mod analysis;
 pub mod build;
+pub mod cc_sweep;
 pub mod check;
 pub mod cli;
 pub mod docs;

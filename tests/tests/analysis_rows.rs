@@ -45,7 +45,8 @@ fn every_analysis_row_is_in_band_and_names_the_planar_hand() {
             "§5.4.3 (eq 5.15)",
             "§5.4.3 (eq 5.15)",
             "Fig 5.15",
-            "eq 5.19"
+            "eq 5.19",
+            "Fig 5.6",
         ]
     );
     // Fig 5.10: d = r_f, μ = 1 gives atan(1/3) = 18.43°.

@@ -136,3 +136,16 @@ fn fig_5_18_touch_inserts_a_peg_handed_over_at_6_degrees_and_the_blind_hand_does
     );
     assert!(row(&upright, "peg travel") <= -0.015);
 }
+
+#[test]
+fn fig_5_6_the_lever_from_the_cc_to_the_fingers_is_what_limits_the_stiffness() {
+    use deft_tasks::cc_sweep::max_stable_stiffness_n_m;
+    let bounds = (500.0, 100_000.0);
+    // With the CC between the fingers there is no lever (the servo's own limit, about
+    // 39,000 N/m at this damping, is the ceiling of Fig 5.6's curve); 30 mm below them
+    // the lever brings the largest steady stiffness down to a sixth of it.
+    let between = max_stable_stiffness_n_m(0.0, 10.0, bounds, 1);
+    let far = max_stable_stiffness_n_m(0.03, 10.0, bounds, 1);
+    assert!(between > 30_000.0, "{between} N/m between the fingers");
+    assert!(far < 0.25 * between, "{far} N/m at 30 mm against {between}");
+}
