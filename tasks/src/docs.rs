@@ -286,6 +286,8 @@ pub fn files() -> Vec<ItemDoc> {
         crate::spec::NodeTestSpec::DOC,
         crate::spec::SamplingSpec::DOC,
         crate::spec::WindowSpec::DOC,
+        crate::analysis::AnalysisSpec::DOC,
+        crate::analysis::AnalysisRowSpec::DOC,
     ]
 }
 
@@ -308,7 +310,7 @@ pub fn sections() -> Vec<Section> {
     vec![
         Section {
             title: "Files",
-            intro: "A task file holds one Task(...); a scenario file one Scenario(...); a node-test file (`*.test.ron`) one NodeTest(...).",
+            intro: "A task file holds one Task(...); a scenario file one Scenario(...); a node-test file (`*.test.ron`) one NodeTest(...); an analysis file (`*.analysis.ron`) one Analysis(...).",
             items: files(),
         },
         Section {
@@ -359,6 +361,11 @@ pub fn sections() -> Vec<Section> {
             title: "Metrics",
             intro: "Used by `Metric(...)` expectations and by `Thesis(...)` rows in `reproduces: [...]`.",
             items: metrics(),
+        },
+        Section {
+            title: "Analysis metrics",
+            intro: "The `metric:` of an analysis file's `Thesis(...)` rows (`*.analysis.ron`): chapter-5 formulas, and studies that run a plant.",
+            items: crate::analysis::AnalysisMetric::docs(),
         },
         Section {
             title: "Bands",
