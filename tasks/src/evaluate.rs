@@ -202,13 +202,9 @@ pub fn metric(m: &MetricSpec, metrics: &Metrics, trace: &Trace) -> f64 {
                 .object_pose_in_base
                 .map_or(f64::NAN, |p| p.rotation.euler_angles().2.to_degrees().abs())
         }),
-        MetricSpec::ObjectYawAtPhase(name) => {
-            let index = trace.phase_names.iter().position(|n| n == name);
-            rows.iter()
-                .find(|r| index.is_some() && r.phase.map(usize::from) == index)
-                .and_then(|r| r.truth.object_pose_in_base)
-                .map_or(f64::NAN, |p| p.rotation.euler_angles().2.to_degrees().abs())
-        }
+        MetricSpec::ObjectYawAtPhase(name) => phase_entry(rows, trace, name)
+            .and_then(|i| rows[i].truth.object_pose_in_base)
+            .map_or(f64::NAN, |p| p.rotation.euler_angles().2.to_degrees().abs()),
         MetricSpec::Ratio(a, b) => metric(a, metrics, trace) / metric(b, metrics, trace),
     }
 }
@@ -221,20 +217,22 @@ fn window<'a>(
     trace: &Trace,
     w: &crate::spec::PeakAfterSpec,
 ) -> &'a [deft_framework::TraceRow] {
-    let entry = |name: &str| {
-        let index = trace.phase_names.iter().position(|n| n == name);
-        rows.iter()
-            .position(|r| index.is_some() && r.phase.map(usize::from) == index)
-    };
     let start = match w.from_phase.as_str() {
         "" => 0,
-        name => entry(name).unwrap_or(rows.len()),
+        name => phase_entry(rows, trace, name).unwrap_or(rows.len()),
     };
     let end = match w.until_phase.as_str() {
         "" => rows.len(),
-        name => entry(name).unwrap_or(rows.len()),
+        name => phase_entry(rows, trace, name).unwrap_or(rows.len()),
     };
     &rows[start..end.max(start)]
+}
+
+/// The first row of phase `name` (`None` if the run never entered it).
+fn phase_entry(rows: &[deft_framework::TraceRow], trace: &Trace, name: &str) -> Option<usize> {
+    let index = trace.phase_names.iter().position(|n| n == name)?;
+    rows.iter()
+        .position(|r| r.phase.map(usize::from) == Some(index))
 }
 
 /// The largest finite `value` of the rows from `after_s` on (NaN if none).

@@ -102,11 +102,10 @@ fn line_fit(points: &[(f64, f64)]) -> Option<(f64, f64, f64)> {
 
 /// The sweep from the largest force to the smallest: the loop's full crossing.
 fn full_sweep(samples: &[(f64, f64)]) -> &[(f64, f64)] {
-    let by_force = |a: &&(f64, f64), b: &&(f64, f64)| a.1.total_cmp(&b.1);
-    let index = |target: &(f64, f64)| samples.iter().position(|s| std::ptr::eq(s, target));
+    let by_force = |a: &usize, b: &usize| samples[*a].1.total_cmp(&samples[*b].1);
     let (Some(top), Some(bottom)) = (
-        samples.iter().max_by(by_force).and_then(index),
-        samples.iter().min_by(by_force).and_then(index),
+        (0..samples.len()).max_by(by_force),
+        (0..samples.len()).min_by(by_force),
     ) else {
         return &[];
     };
