@@ -78,3 +78,43 @@ fn a_probe_without_a_direction_is_refused() {
         e.message
     );
 }
+
+#[test]
+fn the_hand_s_mechanics_are_file_parameters() {
+    let form: PlanarHandForm = read(
+        "PlanarHand(link_lengths: (0.09, 0.07), joint_inertia: 1e-3, tip_mass: 0.05, \
+         peak_force: 2.0, servo_rate_hz: 1000.0, tip_servo: (400.0, 6.0), \
+         tip_rubber: (5000.0, 2000.0))",
+    );
+    let config = form.config().unwrap();
+    let (l, d, s) = (&config.hand.linkage, &config.hand.drive, &config.hand.servo);
+    assert_eq!((l.proximal_link_m, l.distal_link_m), (0.09, 0.07));
+    assert_eq!(d.joint_inertia_kg_m2, nalgebra::Vector2::repeat(1e-3));
+    assert_eq!((d.tip_mass_kg, d.peak_tip_force_n), (0.05, 2.0));
+    assert_eq!(s.period_ns, 1_000_000);
+    assert_eq!(
+        s.tip_stiffness.stiffness_n_m,
+        nalgebra::Vector2::repeat(400.0)
+    );
+    let surface = config.fingertips.surface();
+    assert_eq!(
+        (
+            surface.normal_stiffness_n_m,
+            surface.tangential_stiffness_n_m
+        ),
+        (5000.0, 2000.0)
+    );
+    // The motors hang one reach of the links above the origin.
+    assert!((l.motor_axis_in_base_m.x - 0.09f64.hypot(0.07)).abs() < 1e-12);
+    assert!(form.build().is_ok());
+}
+
+#[test]
+fn a_link_of_no_length_is_refused_at_its_value() {
+    let text = "PlanarHand(link_lengths: (0.08, -0.1))";
+    let (message, _) = read_error::<PlanarHandForm>(text);
+    assert_eq!(
+        message,
+        "`link_lengths` must have both values greater than 0, got (0.08, -0.1)"
+    );
+}

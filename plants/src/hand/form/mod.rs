@@ -63,6 +63,49 @@ deft_framework::form! {
         /// Standard deviation of the fingertip force sensors' noise, N.
         #[check(non_negative)]
         finger_force_noise: f64 = 0.005,
+        /// Lengths of each finger's proximal and distal links, m.
+        #[check(positive_pair)]
+        link_lengths: (f64, f64) = (0.08, 0.08),
+        /// Inertia about each motor axis of the rotor and what it turns, kg·m².
+        #[check(positive)]
+        joint_inertia: f64 = 2.5e-4,
+        /// Mass of each fingertip, kg.
+        #[check(non_negative)]
+        tip_mass: f64 = 0.03,
+        /// Peak fingertip force at home, N (the thesis: 3.5).
+        #[check(positive)]
+        peak_force: f64 = 3.5,
+        /// Servo rate, Hz (the thesis: 500).
+        #[check(positive)]
+        servo_rate_hz: f64 = 500.0,
+        /// The fingertip servo's stiffness (N/m) and damping (N·s/m) in velocity mode.
+        #[check(non_negative_pair)]
+        tip_servo: (f64, f64) = (300.0, 5.0),
+        /// The fingertip rubber's normal and shear stiffness, N/m, or `None` for the
+        /// tips' own estimate (point: 4e4 and 1e4; tactile: 8e3 and 2.5e3).
+        tip_rubber: Option<(f64, f64)> = None,
+    }
+}
+
+fn positive_pair(name: &'static str, v: &(f64, f64)) -> Result<(), FormError> {
+    if v.0 > 0.0 && v.1 > 0.0 {
+        Ok(())
+    } else {
+        Err(FormError::new(format!(
+            "`{name}` must have both values greater than 0, got ({}, {})",
+            v.0, v.1
+        )))
+    }
+}
+
+fn non_negative_pair(name: &'static str, v: &(f64, f64)) -> Result<(), FormError> {
+    if v.0 >= 0.0 && v.1 >= 0.0 {
+        Ok(())
+    } else {
+        Err(FormError::new(format!(
+            "`{name}` must have both values at least 0, got ({}, {})",
+            v.0, v.1
+        )))
     }
 }
 
@@ -71,11 +114,27 @@ impl PlanarHandForm {
     /// documented default.
     pub fn config(&self) -> Result<PlanarHandConfig, FormError> {
         let control_period_ns = period(self.control_rate_hz, "control_rate_hz")?;
-        let fingertips = match self.fingertips {
+        let mut fingertips = match self.fingertips {
             TipChoice::Point => Fingertips::point(),
             TipChoice::Tactile => Fingertips::tactile(),
         };
-        let mut hand = hand_reaching_down();
+        if let Some((normal, shear)) = self.tip_rubber {
+            let surface = match &mut fingertips {
+                Fingertips::Point(s) | Fingertips::Tactile { surface: s, .. } => s,
+            };
+            surface.normal_stiffness_n_m = normal;
+            surface.tangential_stiffness_n_m = shear;
+        }
+        let mut hand = HandConfig::default();
+        hand.linkage.proximal_link_m = self.link_lengths.0;
+        hand.linkage.distal_link_m = self.link_lengths.1;
+        hand.drive.joint_inertia_kg_m2 = Vector2::repeat(self.joint_inertia);
+        hand.drive.tip_mass_kg = self.tip_mass;
+        hand.drive.peak_tip_force_n = self.peak_force;
+        hand.servo.period_ns = period(self.servo_rate_hz, "servo_rate_hz")?;
+        hand.servo.tip_stiffness.stiffness_n_m = Vector2::repeat(self.tip_servo.0);
+        hand.servo.tip_stiffness.damping_n_s_m = Vector2::repeat(self.tip_servo.1);
+        reach_down(&mut hand);
         hand.drive.coulomb_friction_at_tip_n = self.joint_friction;
         let object = self.object.config();
         let slot = match (&self.slot, &self.object) {
@@ -134,18 +193,16 @@ impl PlanarHandForm {
 }
 
 /// The fingers hang from motors above the work: each finger's motor axis one home reach
-/// (the default links' 113 mm) above the base origin, 25 mm to its side, so that at
+/// (113 mm for the default links: the links at right angles) above the base origin, 25 mm to its side, so that at
 /// home, links at ±45° to the vertical, the tip centres are at the origin's height 50 mm
 /// apart, and a table, slot or object below the origin is below the hand, as in
 /// Fig 5.11.
-fn hand_reaching_down() -> HandConfig {
-    let mut hand = HandConfig::default();
+fn reach_down(hand: &mut HandConfig) {
     let l = &mut hand.linkage;
     let reach = l.proximal_link_m.hypot(l.distal_link_m);
     l.motor_axis_in_base_m = Vector2::new(reach, l.motor_axis_in_base_m.y);
     let quarter = std::f64::consts::FRAC_PI_4;
     l.home_joint_angles_rad = Vector2::new(5.0 * quarter, 3.0 * quarter);
-    hand
 }
 
 fn impossible(e: impl std::fmt::Display) -> FormError {
