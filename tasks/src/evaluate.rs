@@ -198,15 +198,18 @@ pub fn metric(m: &MetricSpec, metrics: &Metrics, trace: &Trace) -> f64 {
             r.truth.environment_force_n.norm()
         }),
         MetricSpec::PeakObjectYaw(w) => peak_after(window(rows, trace, w), w.after, |r| {
-            r.truth
-                .object_pose_in_base
-                .map_or(f64::NAN, |p| p.rotation.euler_angles().2.to_degrees().abs())
+            r.truth.object_pose_in_base.map_or(f64::NAN, abs_yaw_deg)
         }),
         MetricSpec::ObjectYawAtPhase(name) => phase_entry(rows, trace, name)
             .and_then(|i| rows[i].truth.object_pose_in_base)
-            .map_or(f64::NAN, |p| p.rotation.euler_angles().2.to_degrees().abs()),
+            .map_or(f64::NAN, abs_yaw_deg),
         MetricSpec::Ratio(a, b) => metric(a, metrics, trace) / metric(b, metrics, trace),
     }
+}
+
+/// |Yaw| of an object pose about base z, degrees.
+fn abs_yaw_deg(pose: nalgebra::Isometry3<f64>) -> f64 {
+    pose.rotation.euler_angles().2.to_degrees().abs()
 }
 
 /// The rows from the window's `from_phase` first being entered (the first row for "")

@@ -66,6 +66,43 @@ pub fn non_empty(name: &'static str, s: &str) -> Result<(), FormError> {
     }
 }
 
+/// `#[check(positive_pair)]`: both numbers of a pair must be greater than 0.
+pub fn positive_pair(name: &'static str, v: &(f64, f64)) -> Result<(), FormError> {
+    if v.0 > 0.0 && v.1 > 0.0 {
+        Ok(())
+    } else {
+        Err(FormError::new(format!(
+            "`{name}` must have both values greater than 0, got ({}, {})",
+            v.0, v.1
+        )))
+    }
+}
+
+/// `#[check(non_negative_pair)]`: neither number of a pair may be negative.
+pub fn non_negative_pair(name: &'static str, v: &(f64, f64)) -> Result<(), FormError> {
+    if v.0 >= 0.0 && v.1 >= 0.0 {
+        Ok(())
+    } else {
+        Err(FormError::new(format!(
+            "`{name}` must have both values at least 0, got ({}, {})",
+            v.0, v.1
+        )))
+    }
+}
+
+/// `#[check(non_negative_triple)]`: no component of a triple (gains per axis) may be
+/// negative.
+pub fn non_negative_triple(name: &'static str, v: &(f64, f64, f64)) -> Result<(), FormError> {
+    let (a, b, c) = *v;
+    if [a, b, c].iter().all(|x| *x >= 0.0) {
+        Ok(())
+    } else {
+        Err(FormError::new(format!(
+            "`{name}` must have every component at least 0, got ({a}, {b}, {c})"
+        )))
+    }
+}
+
 /// `#[check(nonzero_vector)]`: a direction must have a length.
 pub fn nonzero_vector(name: &'static str, v: &(f64, f64, f64)) -> Result<(), FormError> {
     let norm = (v.0 * v.0 + v.1 * v.1 + v.2 * v.2).sqrt();

@@ -2,8 +2,7 @@
 //! primitive asks the controller for, and [`GraspModelForm`], where it says the object
 //! is held.
 
-use deft_framework::form::FormError;
-use deft_framework::form::check::non_negative;
+use deft_framework::form::check::{non_negative, non_negative_triple};
 use deft_framework::{GraspModel, ObjectStiffness};
 use nalgebra::{Vector2, Vector3};
 
@@ -44,17 +43,6 @@ deft_framework::form! {
         object_weight: f64 = 0.0,
         /// Where the controller believes the contacts are.
         model: GraspModelForm = GraspModelForm::Assumed,
-    }
-}
-
-fn non_negative_triple(name: &'static str, v: &(f64, f64, f64)) -> Result<(), FormError> {
-    let (a, b, c) = *v;
-    if [a, b, c].iter().all(|x| *x >= 0.0) {
-        Ok(())
-    } else {
-        Err(FormError::new(format!(
-            "`{name}` must have every component at least 0, got ({a}, {b}, {c})"
-        )))
     }
 }
 

@@ -5,7 +5,7 @@ pub mod parts;
 
 use nalgebra::Vector2;
 
-use deft_framework::form::check::{non_negative, positive};
+use deft_framework::form::check::{non_negative, non_negative_pair, positive, positive_pair};
 use deft_framework::form::{Documented, FormError, ItemDoc, PlantForm, Seg};
 use deft_framework::{Plant, SampleRate};
 
@@ -84,28 +84,6 @@ deft_framework::form! {
         /// The fingertip rubber's normal and shear stiffness, N/m, or `None` for the
         /// tips' own estimate (point: 4e4 and 1e4; tactile: 8e3 and 2.5e3).
         tip_rubber: Option<(f64, f64)> = None,
-    }
-}
-
-fn positive_pair(name: &'static str, v: &(f64, f64)) -> Result<(), FormError> {
-    if v.0 > 0.0 && v.1 > 0.0 {
-        Ok(())
-    } else {
-        Err(FormError::new(format!(
-            "`{name}` must have both values greater than 0, got ({}, {})",
-            v.0, v.1
-        )))
-    }
-}
-
-fn non_negative_pair(name: &'static str, v: &(f64, f64)) -> Result<(), FormError> {
-    if v.0 >= 0.0 && v.1 >= 0.0 {
-        Ok(())
-    } else {
-        Err(FormError::new(format!(
-            "`{name}` must have both values at least 0, got ({}, {})",
-            v.0, v.1
-        )))
     }
 }
 
