@@ -142,6 +142,20 @@ impl Trace {
         Ok(())
     }
 
+    /// The values of a numeric column (as [`csv_header`] names it), one per row, NaN
+    /// where the row has none; `None` if there is no such numeric column.
+    pub fn numeric_column(&self, name: &str) -> Option<Vec<f64>> {
+        let index = csv_header().iter().position(|c| c == name)?;
+        let mut out = Vec::with_capacity(self.rows.len());
+        for row in &self.rows {
+            match self.fields(row).into_iter().nth(index)? {
+                Field::Num(x) => out.push(x),
+                Field::Text(_) => return None,
+            }
+        }
+        Some(out)
+    }
+
     fn fields(&self, row: &TraceRow) -> Vec<Field> {
         let events = row
             .events
@@ -176,6 +190,16 @@ const LEADING: [&str; 13] = [
     "t_s", "phase", "events", "stored", "status", "cmd_vx", "cmd_vy", "cmd_vz", "cmd_wx", "cmd_wy",
     "cmd_wz", "cmd_grip", "mode",
 ];
+
+/// The names of the trace's numeric columns (time, the command, every percept and
+/// ground-truth column), as [`csv_header`] writes them.
+pub fn numeric_columns() -> Vec<String> {
+    let text = ["phase", "events", "stored", "status", "mode"];
+    csv_header()
+        .into_iter()
+        .filter(|c| !text.contains(&c.as_str()))
+        .collect()
+}
 
 /// Column names of the CSV trace (and keys of the JSON Lines trace), in order: the
 /// leading columns, then every percept channel's and every ground-truth column as their

@@ -283,11 +283,61 @@ pub fn files() -> Vec<ItemDoc> {
         ScenarioSpec::DOC,
         deft_framework::PhaseForm::<NodeSpec, EventSpec>::DOC,
         ThesisRowSpec::DOC,
+        crate::spec::PlotSpec::DOC,
         crate::spec::NodeTestSpec::DOC,
         crate::spec::SamplingSpec::DOC,
         crate::spec::WindowSpec::DOC,
         crate::analysis::AnalysisSpec::DOC,
         crate::analysis::AnalysisRowSpec::DOC,
+    ]
+}
+
+/// What a plot's axes and series show, and the instants it marks.
+pub fn plot_parts() -> Vec<ItemDoc> {
+    vec![
+        crate::spec::SeriesSpec::DOC,
+        ItemDoc::positional("Time", "Time", "Source: simulated time, s."),
+        ItemDoc::positional(
+            "Column",
+            "Column(\"name\")",
+            "Source: a numeric column of the trace, as `deft run --trace t.csv` names it (`probe_fx`, `tracked_x`, `finger0_sr1`, ...).",
+        ),
+        ItemDoc::positional(
+            "Signal",
+            "Signal(signal)",
+            "Source: a recorded signal as metrics read it (see Signals), finger 0.",
+        ),
+        ItemDoc::positional(
+            "Localized",
+            "Localized(method)",
+            "Source: a localisation method's estimate of finger 0's contact along its surface, m (fresh samples at 0.05 N or more).",
+        ),
+        ItemDoc::positional(
+            "TrueContact",
+            "TrueContact",
+            "Source: where finger 0 truly touches, along its surface, m.",
+        ),
+        ItemDoc::positional(
+            "Event",
+            "Event(\"kind\")",
+            "Marker: each tick an event of this kind began firing.",
+        ),
+        ItemDoc::positional(
+            "Phase",
+            "Phase(\"name\")",
+            "Marker: when the named phase was first entered.",
+        ),
+        ItemDoc::positional(
+            "At",
+            "At(t, \"label\")",
+            "Marker: a time, s, and its label.",
+        ),
+        ItemDoc::positional(
+            "Lines",
+            "Lines",
+            "Style: lines through the samples, broken where a value is missing.",
+        ),
+        ItemDoc::positional("Points", "Points", "Style: a dot per sample (a scatter)."),
     ]
 }
 
@@ -368,6 +418,11 @@ pub fn sections() -> Vec<Section> {
             items: crate::analysis::AnalysisMetric::docs(),
         },
         Section {
+            title: "Plots",
+            intro: "A `Plot(...)`'s series, their sources, its markers and styles: what `deft report` draws for a scenario's thesis rows.",
+            items: plot_parts(),
+        },
+        Section {
             title: "Bands",
             intro: "Where a metric must land.",
             items: bands(),
@@ -432,6 +487,16 @@ mod tests {
         assert_eq!(variants::<Expectation>(), names(&expectations()));
         assert_eq!(variants::<MetricSpec>(), names(&metrics()));
         assert_eq!(variants::<BandSpec>(), names(&bands()));
+        let plot_words = names(&plot_parts());
+        for v in [
+            variants::<crate::spec::Source>(),
+            variants::<crate::spec::MarkerSpec>(),
+            variants::<crate::spec::PlotStyle>(),
+        ]
+        .concat()
+        {
+            assert!(plot_words.contains(&v), "{v} is not documented");
+        }
         assert_eq!(
             variants::<crate::measure::signals::Channel>(),
             names(&channels())
@@ -482,6 +547,9 @@ mod tests {
             word::<crate::measure::signals::Channel>(),
             word::<crate::measure::localization::Method>(),
             word::<crate::measure::localization::Statistic>(),
+            word::<crate::spec::Source>(),
+            word::<crate::spec::MarkerSpec>(),
+            word::<crate::spec::PlotStyle>(),
         ];
         for w in words {
             assert!(w.starts_with(char::is_lowercase), "{w}");

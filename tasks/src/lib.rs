@@ -20,6 +20,7 @@ pub mod measure;
 pub mod node_test;
 pub mod parallel;
 pub mod registry;
+pub mod report;
 pub mod scenario;
 pub mod source;
 pub mod spec;

@@ -3,6 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
+use deft_framework::form::Seg;
 use deft_framework::{Node, Plant};
 
 use crate::build::{build_task, build_task_counting};
@@ -36,6 +37,7 @@ pub fn load_scenario(path: &Path) -> Result<LoadedScenario, Diagnostics> {
             None
         }
     });
+    check_plot_names(&parsed.spec, &mut c);
     let mut errors = std::mem::take(&mut c.errors);
     let mut warnings = Vec::new();
     let root = match (&parsed.spec.task, &plant) {
@@ -86,6 +88,34 @@ pub fn load_scenario(path: &Path) -> Result<LoadedScenario, Diagnostics> {
             warnings,
         }),
         _ => Err(Diagnostics(errors)),
+    }
+}
+
+/// Every thesis row's `plot:` names one of the scenario's plots, of the row's figure.
+fn check_plot_names(spec: &ScenarioSpec, c: &mut Checker) {
+    let names: Vec<&str> = (spec.plots.iter())
+        .filter(|p| !p.name.is_empty())
+        .map(|p| p.name.as_str())
+        .collect();
+    for (i, row) in spec.reproduces.iter().enumerate() {
+        if row.plot.is_empty() {
+            continue;
+        }
+        let found = spec.plots.iter().find(|p| p.name == row.plot);
+        let problem = match found {
+            None => format!("the scenario has no plot named `{}`", row.plot),
+            Some(p) if p.figure != row.figure => format!(
+                "the plot `{}` draws {}, not this row's {}",
+                row.plot, p.figure, row.figure
+            ),
+            Some(_) => continue,
+        };
+        let help = crate::source::suggest::did_you_mean(&row.plot, &names);
+        c.push(Seg::Field("reproduces"));
+        c.push(Seg::Index(i));
+        c.field("plot", |c| c.error(problem, help));
+        c.pop();
+        c.pop();
     }
 }
 

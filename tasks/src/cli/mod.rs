@@ -7,6 +7,7 @@ mod batch;
 mod check;
 mod list;
 mod node_test;
+mod report;
 mod reproduce;
 mod run;
 mod summary;
@@ -91,6 +92,22 @@ enum Command {
         /// least 99 % of its seeds are in band.
         #[arg(long, value_name = "A..B")]
         seeds: Option<SeedRange>,
+        /// Also write the HTML report of the shipped library to this file (as
+        /// `deft report tasks/library -o FILE`).
+        #[arg(long, value_name = "FILE")]
+        html: Option<PathBuf>,
+    },
+    /// Run scenarios and write one self-contained HTML report: every thesis row's
+    /// figure beside the thesis's value, phase timelines, task diagrams, tactile frames,
+    /// and the command against the measured motion.
+    Report {
+        /// Scenario files or folders (searched for `*.scenario.ron`; the analysis
+        /// files of a folder join the summary).
+        #[arg(required = true)]
+        paths: Vec<PathBuf>,
+        /// The HTML file to write.
+        #[arg(short, long, value_name = "FILE")]
+        out: PathBuf,
     },
     /// Evaluate an analysis formula of chapter 5 (orientation uncertainty, stiffness
     /// error, insertion force, minimum stiffness, fingertip gain). SI flags unless the
@@ -129,7 +146,15 @@ pub fn main() -> ExitCode {
             filter,
             json,
             seeds,
-        } => reproduce::reproduce(filter.as_deref(), json, seeds),
+            html,
+        } => {
+            let rows = reproduce::reproduce(filter.as_deref(), json, seeds);
+            match html {
+                Some(out) => rows.max(report::report(&[reproduce::library()], &out)),
+                None => rows,
+            }
+        }
+        Command::Report { paths, out } => report::report(&paths, &out),
         Command::Analyze { analysis } => analyze::analyze(analysis),
     };
     exit.into()

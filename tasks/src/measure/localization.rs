@@ -41,6 +41,39 @@ pub struct Window {
     pub min_force_n: f64,
 }
 
+/// `method`'s estimate of finger 0's contact angle on this row, rad: `None` without a
+/// fresh sample, or below the method's contact threshold `min_force_n`, N. ICS needs the
+/// surface radius, m (the true contact's: the fingertip's geometry, not a measurement).
+pub fn estimate_rad(
+    row: &TraceRow,
+    method: Method,
+    min_force_n: f64,
+    surface_radius_m: f64,
+) -> Option<f64> {
+    let finger = &row.percepts.fingers[0];
+    match method {
+        Method::Ics => finger
+            .tip_wrench
+            .filter(|s| s.fresh)
+            .and_then(|s| ics_contact(&s.value, surface_radius_m, min_force_n).ok())
+            .map(|c| c.theta_rad),
+        _ => finger.tactile.filter(|s| s.fresh).and_then(|s| {
+            let all = all_estimates(
+                &s.value,
+                min_force_n,
+                DEFAULT_THRESHOLD_FRACTION,
+                PeakShape::Auto,
+            );
+            match method {
+                Method::Centroid => all.centroid,
+                Method::Thresholded => all.thresholded_centroid,
+                _ => all.quadratic_peak,
+            }
+            .map(|e| e.object_angle_rad)
+        }),
+    }
+}
+
 /// Errors of `method` along the contact surface, m, one per fresh sample in the window
 /// where the true contact exists and the method gives an estimate.
 pub fn errors_m(rows: &[TraceRow], method: Method, window: Window) -> Vec<f64> {
@@ -49,32 +82,9 @@ pub fn errors_m(rows: &[TraceRow], method: Method, window: Window) -> Vec<f64> {
         let Some(truth) = row.truth.contact_point[0] else {
             continue;
         };
-        let finger = &row.percepts.fingers[0];
-        let theta = match method {
-            Method::Ics => finger
-                .tip_wrench
-                .filter(|s| s.fresh)
-                .and_then(|s| {
-                    ics_contact(&s.value, truth.surface_radius_m, window.min_force_n).ok()
-                })
-                .map(|c| c.theta_rad),
-            _ => finger.tactile.filter(|s| s.fresh).and_then(|s| {
-                let all = all_estimates(
-                    &s.value,
-                    window.min_force_n,
-                    DEFAULT_THRESHOLD_FRACTION,
-                    PeakShape::Auto,
-                );
-                match method {
-                    Method::Centroid => all.centroid,
-                    Method::Thresholded => all.thresholded_centroid,
-                    _ => all.quadratic_peak,
-                }
-                .map(|e| e.object_angle_rad)
-            }),
-        };
-        if let Some(theta) = theta {
-            out.push((theta - truth.angle_rad) * truth.surface_radius_m);
+        let radius_m = truth.surface_radius_m;
+        if let Some(theta) = estimate_rad(row, method, window.min_force_n, radius_m) {
+            out.push((theta - truth.angle_rad) * radius_m);
         }
     }
     out

@@ -274,6 +274,9 @@ deft_framework::form! {
         /// still measured and printed, marked `open`, but does not fail the run; a
         /// seed sweep in which it holds says the mark is out of date.
         open: String = String::new(),
+        /// The name of the scenario's plot that draws this row ("" : the first plot of
+        /// its figure).
+        plot: String = String::new(),
     }
 }
 

@@ -5,6 +5,7 @@
 
 mod expect;
 mod node_test;
+mod plot;
 mod scenario;
 mod task;
 
@@ -21,5 +22,6 @@ pub use node_test::{
     StoredExpectation, StripsChannel, TactileChannel, TactileContactChannel, TipWrenchChannel,
     ToolChannel, WindowSpec, WristChannel,
 };
+pub use plot::{MarkerSpec, PlotSpec, PlotStyle, SeriesSpec, Source};
 pub use scenario::{ScenarioSpec, TaskSource};
 pub use task::TaskSpec;

@@ -48,7 +48,7 @@ deft_framework::form! {
 }
 
 /// `#[check(non_negative_if_set)]`: an optional time, if given, ≥ 0.
-fn non_negative_if_set(name: &'static str, x: &Option<f64>) -> Result<(), FormError> {
+pub(super) fn non_negative_if_set(name: &'static str, x: &Option<f64>) -> Result<(), FormError> {
     x.as_ref().map_or(Ok(()), |x| non_negative(name, x))
 }
 

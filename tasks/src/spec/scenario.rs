@@ -6,6 +6,7 @@ use serde::Deserialize;
 
 use super::PlantChoice;
 use super::expect::{Expectation, ThesisRowSpec};
+use super::plot::PlotSpec;
 use super::task::TaskSpec;
 
 deft_framework::form! {
@@ -29,6 +30,8 @@ deft_framework::form! {
         expect: Vec<Expectation> = Vec::new(),
         /// Thesis results this run reproduces, reported by `deft reproduce`.
         reproduces: Vec<ThesisRowSpec> = Vec::new(),
+        /// The figures `deft report` draws for those rows, from the run's trace.
+        plots: Vec<PlotSpec> = Vec::new(),
     }
 }
 
