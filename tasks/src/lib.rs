@@ -16,6 +16,7 @@ pub mod docs;
 pub mod evaluate;
 pub mod format;
 pub mod load;
+pub mod mcap_trace;
 pub mod measure;
 pub mod node_test;
 pub mod parallel;
