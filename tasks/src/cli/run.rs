@@ -1,11 +1,14 @@
 //! `deft run`.
 
 use std::fs::File;
-use std::io::BufWriter;
+use std::io::{BufWriter, Write};
 use std::path::Path;
+
+use deft_framework::Trace;
 
 use super::{Exit, summary};
 use crate::evaluate;
+use crate::mcap_trace::write_mcap;
 use crate::scenario::load_scenario;
 
 /// How a trace file is written, from its extension.
@@ -13,12 +16,14 @@ use crate::scenario::load_scenario;
 enum TraceFormat {
     Csv,
     JsonLines,
+    Mcap,
 }
 
 fn trace_format(path: &Path) -> Option<TraceFormat> {
     match path.extension()?.to_str()? {
         "csv" => Some(TraceFormat::Csv),
         "jsonl" => Some(TraceFormat::JsonLines),
+        "mcap" => Some(TraceFormat::Mcap),
         _ => None,
     }
 }
@@ -28,7 +33,7 @@ pub fn run(path: &Path, trace: Option<&Path>, json: bool, seed: Option<u64>) -> 
     let format = match trace.map(|t| (t, trace_format(t))) {
         Some((t, None)) => {
             errln!(
-                "error: cannot tell the trace format of `{}`: name it *.csv or *.jsonl",
+                "error: cannot tell the trace format of `{}`: name it *.mcap, *.csv or *.jsonl",
                 t.display()
             );
             return Exit::BadInput;
@@ -37,7 +42,7 @@ pub fn run(path: &Path, trace: Option<&Path>, json: bool, seed: Option<u64>) -> 
         None => None,
     };
     if path.to_string_lossy().ends_with(".test.ron") {
-        if matches!(format, Some(TraceFormat::JsonLines)) {
+        if matches!(format, Some(TraceFormat::JsonLines | TraceFormat::Mcap)) {
             errln!("error: a node test's trace is CSV: name it *.csv");
             return Exit::BadInput;
         }
@@ -54,18 +59,11 @@ pub fn run(path: &Path, trace: Option<&Path>, json: bool, seed: Option<u64>) -> 
         errln!("{w}");
     }
     let report = evaluate::run(&mut scenario, seed);
-    if let (Some(t), Some(format)) = (trace, format) {
-        let written = File::create(t).and_then(|f| {
-            let out = BufWriter::new(f);
-            match format {
-                TraceFormat::Csv => report.trace.write_csv(out),
-                TraceFormat::JsonLines => report.trace.write_jsonl(out),
-            }
-        });
-        if let Err(e) = written {
-            errln!("error: cannot write the trace to `{}`: {e}", t.display());
-            return Exit::BadInput;
-        }
+    if let (Some(t), Some(format)) = (trace, format)
+        && let Err(e) = write_trace(&report.trace, format, t)
+    {
+        errln!("error: cannot write the trace to `{}`: {e}", t.display());
+        return Exit::BadInput;
     }
     if json {
         outln!("{:#}", summary::json(path, &report));
@@ -84,6 +82,20 @@ pub fn run(path: &Path, trace: Option<&Path>, json: bool, seed: Option<u64>) -> 
     } else {
         Exit::Failed
     }
+}
+
+/// Writes `trace` to the file `path` in `format`, flushing it so that no write error is
+/// lost when the buffer is dropped.
+fn write_trace(trace: &Trace, format: TraceFormat, path: &Path) -> Result<(), String> {
+    let mut out = BufWriter::new(File::create(path).map_err(|e| e.to_string())?);
+    let written = match format {
+        TraceFormat::Csv => trace.write_csv(&mut out),
+        TraceFormat::JsonLines => trace.write_jsonl(&mut out),
+        TraceFormat::Mcap => return write_mcap(trace, out).map_err(|e| e.to_string()),
+    };
+    written
+        .and_then(|()| out.flush())
+        .map_err(|e| e.to_string())
 }
 
 /// Runs one node test, prints each expectation's result, and writes its tick-by-tick
