@@ -9,6 +9,7 @@ mod list;
 mod node_test;
 mod reproduce;
 mod run;
+mod show;
 mod summary;
 mod test;
 
@@ -99,6 +100,18 @@ enum Command {
         #[command(subcommand)]
         analysis: analyze::Analysis,
     },
+    /// Draw a task's tree (a task file, or a scenario's task): an indented text tree,
+    /// or an SVG or Graphviz dot file.
+    Show {
+        /// The task or scenario file.
+        file: PathBuf,
+        /// Write the diagram as a self-contained SVG to this file.
+        #[arg(long, value_name = "OUT.svg")]
+        svg: Option<PathBuf>,
+        /// Write the diagram as Graphviz dot to this file.
+        #[arg(long, value_name = "OUT.dot")]
+        dot: Option<PathBuf>,
+    },
 }
 
 /// Runs `deft` with the process's arguments.
@@ -131,6 +144,7 @@ pub fn main() -> ExitCode {
             seeds,
         } => reproduce::reproduce(filter.as_deref(), json, seeds),
         Command::Analyze { analysis } => analyze::analyze(analysis),
+        Command::Show { file, svg, dot } => show::show(&file, svg.as_deref(), dot.as_deref()),
     };
     exit.into()
 }
