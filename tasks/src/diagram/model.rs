@@ -92,6 +92,9 @@ pub enum Target {
     Outcome(String),
 }
 
+/// The bare words a transition target may be.
+const OUTCOMES: [&str; 2] = ["Succeed", "Fail"];
+
 /// The outcome a bare-word target is drawn with when the file's text is not at hand.
 pub const UNKNOWN_OUTCOME: &str = "Succeed/Fail";
 
@@ -345,8 +348,11 @@ impl Reader<'_, '_> {
                     p.push(Seg::Index(1));
                     text.identifier_at(&p)
                 });
+                // A checked task's outcomes are these words; anything else means the
+                // path missed the target (a shape of the file this reading does not
+                // follow), and a wrong word would be worse than none.
                 Target::Outcome(
-                    word.filter(|w| !w.is_empty())
+                    word.filter(|w| OUTCOMES.contains(&w.as_str()))
                         .unwrap_or_else(|| UNKNOWN_OUTCOME.to_owned()),
                 )
             }

@@ -10,8 +10,8 @@ use super::value::{self, Body, Bracket, Value};
 const MAX_LINE: usize = 48;
 
 /// The `name: value` lines of a form's fields (or its positional items when it has no
-/// named fields), leaving out fields equal to their default in `doc` and every value
-/// `is_child` says is a child node.
+/// named fields), leaving out fields equal to their default in `doc`, fields `doc` does
+/// not list, and every value `is_child` says is a child node.
 pub fn lines(
     form: &Value,
     doc: Option<&ItemDoc>,
@@ -21,7 +21,7 @@ pub fn lines(
     match form {
         Value::Named(_, Body::Fields(fields)) => {
             for (name, v) in fields {
-                if holds_child(v, is_child) || at_default(name, v, doc) {
+                if holds_child(v, is_child) || !in_file(name, doc) || at_default(name, v, doc) {
                     continue;
                 }
                 field_lines(name, v, &mut out);
@@ -48,6 +48,12 @@ fn field_lines(name: &str, v: &Value, out: &mut Vec<String>) {
         }
         v => out.push(clip(format!("{name}: {}", show(v)))),
     }
+}
+
+/// Whether a file writes the field `name`: a form that documents named fields may keep
+/// others that are not (how it was written, for placing errors).
+fn in_file(name: &str, doc: Option<&ItemDoc>) -> bool {
+    doc.is_none_or(|d| d.fields.is_empty() || d.fields.iter().any(|f| f.name == name))
 }
 
 /// Whether `v` is or contains a child node.
