@@ -278,13 +278,35 @@ fn machine(node: &Node, m: &Machine) -> Block {
     let centre = |i: usize| lefts[i] + columns[i].width / 2.0;
 
     // Ports: each column's box top is shared by the arc ends that touch it, spread
-    // evenly over its middle, so no two arcs share a vertical.
+    // evenly over its middle. Ends are nested as in an arc diagram: those leading left
+    // before those leading right, and the longer an arc the nearer the box's centre its
+    // end, so a long arc (on a high lane) rises outside the shorter ones and not
+    // through their labels.
+    let row_centre = FRAME + row_width / 2.0;
     let mut touching: Vec<Vec<(usize, bool)>> = vec![Vec::new(); columns.len()];
     for (a, arc) in arcs.iter().enumerate() {
         if let Some(f) = arc.from {
             touching[f].push((a, false));
         }
         touching[arc.to].push((a, true));
+    }
+    for (col, ends) in touching.iter_mut().enumerate() {
+        let here = centre(col);
+        let key = |&(a, is_to): &(usize, bool)| {
+            let arc: &Arc = &arcs[a];
+            let other = match (is_to, arc.from) {
+                (true, Some(f)) => centre(f),
+                (true, None) => row_centre,
+                (false, _) => centre(arc.to),
+            };
+            let span = (other - here).abs();
+            if other > here { (1, -span) } else { (0, span) }
+        };
+        ends.sort_by(|a, b| {
+            key(a)
+                .partial_cmp(&key(b))
+                .unwrap_or(std::cmp::Ordering::Equal)
+        });
     }
     let port = |col: usize, end: (usize, bool)| -> f64 {
         let k = touching[col].len() as f64;
@@ -302,6 +324,7 @@ fn machine(node: &Node, m: &Machine) -> Block {
         x1: f64,
         lo: f64,
         hi: f64,
+        label_w: f64,
         guard: bool,
     }
     let mut placed: Vec<Placed> = Vec::new();
@@ -312,8 +335,7 @@ fn machine(node: &Node, m: &Machine) -> Block {
             None => {
                 guard_seen += 1;
                 let span = hw * 0.6;
-                FRAME + row_width / 2.0 - span / 2.0
-                    + span * (guard_seen as f64 - 0.5) / guard_count as f64
+                row_centre - span / 2.0 + span * (guard_seen as f64 - 0.5) / guard_count as f64
             }
         };
         let label_w = text_width(&arc.label, TEXT_FONT) + 8.0;
@@ -323,6 +345,7 @@ fn machine(node: &Node, m: &Machine) -> Block {
             x1,
             lo: x0.min(x1).min(mid - label_w / 2.0) - 6.0,
             hi: x0.max(x1).max(mid + label_w / 2.0) + 6.0,
+            label_w,
             guard: arc.from.is_none(),
         });
     }
@@ -364,6 +387,52 @@ fn machine(node: &Node, m: &Machine) -> Block {
         lanes[lane].push(a);
         lane_of[a] = lane;
     }
+
+    // A label slides along its lane, off the verticals of higher arcs that pass through
+    // it, and clear of the room the lane's other arcs keep.
+    let label_x: Vec<f64> = (0..placed.len())
+        .map(|a| {
+            let p = &placed[a];
+            let half = p.label_w / 2.0 + 3.0;
+            let crossing: Vec<f64> = (0..placed.len())
+                .filter(|&b| lane_of[b] > lane_of[a])
+                .flat_map(|b| {
+                    // A guard's first vertical comes down from the header, above every
+                    // phase transition's lane.
+                    let from = (!placed[b].guard).then_some(placed[b].x0);
+                    from.into_iter().chain([placed[b].x1])
+                })
+                .collect();
+            let neighbours: Vec<(f64, f64)> = lanes[lane_of[a]]
+                .iter()
+                .filter(|&&b| b != a)
+                .map(|&b| (placed[b].lo, placed[b].hi))
+                .collect();
+            let mid = (p.x0 + p.x1) / 2.0;
+            let fits = |c: f64| {
+                c - half >= 0.0
+                    && c + half <= row_width + 2.0 * FRAME
+                    && neighbours
+                        .iter()
+                        .all(|&(lo, hi)| c + half <= lo || hi <= c - half)
+                    && crossing.iter().all(|&x| (x - c).abs() >= half)
+            };
+            // A pixel clear of the vertical, so rounding cannot put it back on.
+            let candidates = crossing
+                .iter()
+                .flat_map(|&x| [x - half - 1.0, x + half + 1.0]);
+            std::iter::once(mid)
+                .chain(candidates)
+                .filter(|&c| fits(c))
+                .min_by(|a, b| {
+                    (a - mid)
+                        .abs()
+                        .partial_cmp(&(b - mid).abs())
+                        .unwrap_or(std::cmp::Ordering::Equal)
+                })
+                .unwrap_or(mid)
+        })
+        .collect();
 
     let arc_room = LANE * lanes.len() as f64 + LANE / 2.0;
     let header_top = FRAME;
@@ -420,7 +489,7 @@ fn machine(node: &Node, m: &Machine) -> Block {
         items.push(Item::Transition {
             points,
             label: arc.label.clone(),
-            at: ((x0 + x1) / 2.0, lane_y - 4.0),
+            at: (label_x[a] + dx, lane_y - 4.0),
             guard: arc.from.is_none(),
         });
     }
