@@ -141,6 +141,37 @@ fn rect(g: &roxmltree::Node) -> [f64; 4] {
     [a("x"), a("y"), a("x") + a("width"), a("y") + a("height")]
 }
 
+/// The straight pieces of a transition's path (`M x,y L x,y …`).
+fn segments(g: &roxmltree::Node) -> Vec<[(f64, f64); 2]> {
+    let d = g
+        .descendants()
+        .find(|n| n.has_tag_name("path"))
+        .and_then(|p| p.attribute("d"))
+        .unwrap();
+    let points: Vec<(f64, f64)> = d
+        .split(' ')
+        .map(|p| {
+            let (x, y) = p[1..].split_once(',').unwrap();
+            (x.parse().unwrap(), y.parse().unwrap())
+        })
+        .collect();
+    points.windows(2).map(|w| [w[0], w[1]]).collect()
+}
+
+/// Whether an axis-aligned segment passes through the inside of a rectangle.
+fn crosses(seg: [(f64, f64); 2], r: [f64; 4]) -> bool {
+    let [(x0, y0), (x1, y1)] = seg;
+    overlap(
+        [
+            x0.min(x1),
+            y0.min(y1),
+            x0.max(x1).max(x0.min(x1) + 0.1),
+            y0.max(y1).max(y0.min(y1) + 0.1),
+        ],
+        r,
+    )
+}
+
 fn overlap(a: [f64; 4], b: [f64; 4]) -> bool {
     a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3]
 }
@@ -210,6 +241,21 @@ fn every_task_draws_one_box_per_node_and_one_arrow_per_transition() {
             for (i, a) in set.iter().enumerate() {
                 for b in &set[i + 1..] {
                     assert!(!overlap(*a, *b), "{what}: {a:?} and {b:?} overlap");
+                }
+            }
+        }
+
+        // No arrow runs through another's label.
+        for (i, a) in arrows.iter().enumerate() {
+            for (j, b) in arrows.iter().enumerate() {
+                if i != j {
+                    for seg in segments(b) {
+                        assert!(
+                            !crosses(seg, labels[i]),
+                            "{what}: an arrow crosses label {:?}",
+                            texts(a)
+                        );
+                    }
                 }
             }
         }
