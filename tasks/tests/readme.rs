@@ -10,7 +10,7 @@ use deft_tasks::spec::TaskSpec;
 #[test]
 fn readme_task_example_loads_and_checks_against_the_integrator() {
     let readme = include_str!("../../README.md");
-    let start = readme.find("```ron\n").expect("a ```ron block") + "```ron\n".len();
+    let start = readme.find("```ron\nTask(").expect("a Task block") + "```ron\n".len();
     let end = start + readme[start..].find("```").unwrap();
     let file = SourceFile::from_text("README.md", &readme[start..end]);
     let task = parse::<TaskSpec>(file).unwrap_or_else(|d| panic!("{d}"));

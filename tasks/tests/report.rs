@@ -159,6 +159,33 @@ fn the_fig_5_4_figure_is_the_probe_loop_of_the_run() {
     assert!(spread > 0.2, "no hysteresis at 0 mm: {spread} N");
 }
 
+/// The README's example plot, in the Fig 5.4 scenario in place of its own, loads and
+/// draws the loop.
+#[test]
+fn the_readme_plot_example_draws() {
+    let readme = include_str!("../../README.md");
+    let start = readme.find("```ron\nplots:").expect("a plots block") + "```ron\n".len();
+    let block = &readme[start..start + readme[start..].find("```").unwrap()];
+    let library = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("library/hand");
+    let shipped = std::fs::read_to_string(library.join("min_stiffness.scenario.ron")).unwrap();
+    let own = shipped.find("    plots: [").expect("the scenario's plots");
+    let dir = scratch("readme_plot");
+    std::fs::copy(
+        library.join("hold_block.task.ron"),
+        dir.join("hold_block.task.ron"),
+    )
+    .unwrap();
+    let path = dir.join("s.scenario.ron");
+    std::fs::write(&path, format!("{}{block})\n", &shipped[..own])).unwrap();
+    let run = load_and_run(&path).unwrap_or_else(|d| panic!("{d}"));
+    let chart = figure::chart(plot_for(&run.spec, 0).unwrap(), &run.report.trace);
+    assert!(
+        chart.drawn_points() > 1000,
+        "{} points",
+        chart.drawn_points()
+    );
+}
+
 #[test]
 fn deft_report_writes_one_file_and_refuses_bad_paths() {
     let dir = scratch("cli");

@@ -55,7 +55,7 @@ enum Command {
     Run {
         /// The scenario file (`*.scenario.ron`).
         scenario: PathBuf,
-        /// Write every tick to this file: `.csv` or `.jsonl`.
+        /// Write every tick to this file: `.csv`, `.jsonl`, or `.mcap` (for Foxglove).
         #[arg(long, value_name = "FILE")]
         trace: Option<PathBuf>,
         /// Print the summary as JSON.

@@ -34,7 +34,46 @@ pub mod value;
 pub use model::{Diagram, Machine, Node, Phase, Role, Target, Transition, UNKNOWN_OUTCOME};
 pub use svg::escape;
 
-use crate::spec::TaskSpec;
+use std::path::Path;
+
+use crate::load::{Diagnostics, FileKind, Parsed, load, sniff};
+use crate::scenario::{check_task, load_scenario};
+use crate::source::{MAX_SOURCE_BYTES, SourceFile};
+use crate::spec::{ScenarioSpec, TaskSource, TaskSpec};
+
+/// The diagram of the task a file holds, checked as `deft check` checks it (a scenario
+/// with its plant), with each outcome named as written.
+pub fn of_file(path: &Path) -> Result<Diagram, Diagnostics> {
+    let file = SourceFile::load(path, MAX_SOURCE_BYTES)?;
+    match sniff(&file)? {
+        FileKind::Task => {
+            let task = check_task(path, None)?.task;
+            Ok(Diagram::read(&task.spec, &task.checker()))
+        }
+        FileKind::Scenario => {
+            load_scenario(path)?;
+            let scenario: Parsed<ScenarioSpec> = load(path)?;
+            match &scenario.spec.task {
+                TaskSource::Inline(task) => {
+                    let mut text = scenario.checker();
+                    text.push(deft_framework::form::Seg::Field("task"));
+                    Ok(Diagram::read(task, &text))
+                }
+                TaskSource::File(file) => {
+                    let task_path = path.parent().unwrap_or(Path::new(".")).join(file);
+                    let task = check_task(&task_path, None)?.task;
+                    Ok(Diagram::read(&task.spec, &task.checker()))
+                }
+            }
+        }
+        FileKind::NodeTest => Err(crate::source::Diagnostic::at_offset(
+            &file,
+            0,
+            "`deft show` draws a task or a scenario's task; this is a node test",
+        )
+        .into()),
+    }
+}
 
 /// `task` as a self-contained SVG document (see [`Diagram::svg`]).
 pub fn svg(task: &TaskSpec) -> String {

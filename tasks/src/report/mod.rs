@@ -1,6 +1,6 @@
 //! `deft report`: one self-contained HTML file (inline SVG and CSS, one optional inline
 //! script, nothing fetched) of runs and the thesis figures they reproduce. Per scenario:
-//! the phase timeline with its events, the task's diagram, the figure of each thesis row
+//! the phase timeline with its events, the task's diagram (see [`crate::diagram`]), the figure of each thesis row
 //! plotted as the scenario file declares it (`plots: [...]`) beside the thesis's value,
 //! the band and deft's value, tactile frames at first contact and peak load, and the
 //! command against the measured motion. A summary of every row comes first, each row
@@ -16,11 +16,13 @@ pub mod timeline;
 
 use std::path::{Path, PathBuf};
 
+pub use crate::diagram::escape;
+use crate::diagram::{Diagram, of_file};
 use crate::evaluate::{RunReport, run};
-use crate::load::{Diagnostics, load};
+use crate::load::Diagnostics;
 use crate::parallel::map_in_order;
 use crate::scenario::load_scenario;
-use crate::spec::{PlotSpec, ScenarioSpec, TaskSource, TaskSpec};
+use crate::spec::{PlotSpec, ScenarioSpec};
 
 /// One scenario, run, with what its report needs from its files.
 pub struct ScenarioRun {
@@ -28,8 +30,8 @@ pub struct ScenarioRun {
     pub path: PathBuf,
     /// What it says (its plots among it).
     pub spec: ScenarioSpec,
-    /// Its task, as written.
-    pub task: TaskSpec,
+    /// Its task's diagram.
+    pub diagram: Diagram,
     /// What the run produced.
     pub report: RunReport,
 }
@@ -56,18 +58,12 @@ pub fn plot_for(spec: &ScenarioSpec, row: usize) -> Option<&PlotSpec> {
 /// Loads and runs a scenario, keeping its spec and task for the report.
 pub fn load_and_run(path: &Path) -> Result<ScenarioRun, Diagnostics> {
     let mut scenario = load_scenario(path)?;
-    let task = match &scenario.spec.task {
-        TaskSource::Inline(task) => (**task).clone(),
-        // Loaded and checked already by `load_scenario`.
-        TaskSource::File(file) => {
-            load::<TaskSpec>(&path.parent().unwrap_or(Path::new(".")).join(file))?.spec
-        }
-    };
+    let diagram = of_file(path)?;
     let report = run(&mut scenario, None);
     Ok(ScenarioRun {
         path: path.to_owned(),
         spec: scenario.spec,
-        task,
+        diagram,
         report,
     })
 }
@@ -75,20 +71,4 @@ pub fn load_and_run(path: &Path) -> Result<ScenarioRun, Diagnostics> {
 /// Loads and runs every scenario on every core; results in the order of `paths`.
 pub fn run_all(paths: &[PathBuf], advance: impl FnMut()) -> Vec<Result<ScenarioRun, Diagnostics>> {
     map_in_order(paths.to_vec(), |path| load_and_run(&path), advance)
-}
-
-/// Text made safe for HTML and SVG content and attribute values.
-pub fn escape(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&#39;"),
-            _ => out.push(c),
-        }
-    }
-    out
 }

@@ -118,6 +118,11 @@ fn scenario_section(body: &mut String, s: usize, run: &ScenarioRun) {
         "<h3>Phases and events</h3>{}",
         timeline::svg(&report.trace)
     );
+    // Every diagram names its arrowhead `arrow`; ids must be unique in one page.
+    let diagram = (run.diagram.svg())
+        .replace("id=\"arrow\"", &format!("id=\"arrow-{s}\""))
+        .replace("url(#arrow)", &format!("url(#arrow-{s})"));
+    let _ = write!(body, r#"<h3>Task</h3><div class="diagram">{diagram}</div>"#);
     if !report.thesis_rows.is_empty() {
         body.push_str("<h3>Thesis figures</h3>");
     }
@@ -201,6 +206,7 @@ figure.thesis-row { display: flex; gap: 1em; align-items: flex-start; margin: 0 
 figure.thesis-row figcaption { max-width: 460px; }
 .open-why { font-size: 0.8em; color: #9a6700; }
 .no-plot { color: #c0392b; border: 1px dashed #c0392b; padding: 1em; }
+.diagram { overflow-x: auto; border: 1px solid #eee; }
 .heatmaps { display: flex; flex-wrap: wrap; gap: 1.2em; }
 figure.heatmap { margin: 0; font-size: 0.8em; }
 footer { margin-top: 3em; color: #555; font-size: 0.85em; }

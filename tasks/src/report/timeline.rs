@@ -64,12 +64,18 @@ pub fn svg(trace: &Trace) -> String {
             }
             let xe = x(time_s(row));
             let level = 44.0 + 12.0 * (marks % 3) as f64;
+            // A label that would run off the right edge ends at its tick instead.
+            let name = event.name();
+            let (text_x, anchor) = if xe + 6.0 * name.len() as f64 > WIDTH - MARGIN {
+                (xe - 2.0, "end")
+            } else {
+                (xe + 2.0, "start")
+            };
             let _ = write!(
                 body,
-                r##"<line x1="{xe:.1}" y1="30" x2="{xe:.1}" y2="{:.1}" stroke="#c0392b"/><text x="{:.1}" y="{level:.1}" font-size="10" fill="#c0392b">{}</text>"##,
+                r##"<line x1="{xe:.1}" y1="30" x2="{xe:.1}" y2="{:.1}" stroke="#c0392b"/><text x="{text_x:.1}" y="{level:.1}" font-size="10" fill="#c0392b" text-anchor="{anchor}">{}</text>"##,
                 level - 9.0,
-                xe + 2.0,
-                escape(event.name())
+                escape(name)
             );
             marks += 1;
         }
