@@ -36,15 +36,8 @@ pub struct ScenarioRun {
     pub report: RunReport,
 }
 
-impl ScenarioRun {
-    /// The plot that draws the scenario's `row`-th thesis row: the one the row names,
-    /// else the first of its figure.
-    pub fn plot_for(&self, row: usize) -> Option<&PlotSpec> {
-        plot_for(&self.spec, row)
-    }
-}
-
-/// The plot that draws `spec`'s `row`-th thesis row, if it declares one.
+/// The plot that draws `spec`'s `row`-th thesis row, if it declares one: the plot the
+/// row names, else the first of its figure.
 pub fn plot_for(spec: &ScenarioSpec, row: usize) -> Option<&PlotSpec> {
     let thesis = spec.reproduces.get(row)?;
     let plots = &spec.plots;

@@ -161,7 +161,7 @@ fn scenario_section(body: &mut String, s: usize, run: &ScenarioRun) {
 }
 
 fn thesis_figure(body: &mut String, id: &str, row: &ThesisRow, run: &ScenarioRun, r: usize) {
-    let plotted = match run.plot_for(r) {
+    let plotted = match super::plot_for(&run.spec, r) {
         Some(plot) => figure::chart(plot, &run.report.trace).svg(),
         None => Err(format!(
             "the scenario declares no plot of {}: add `plots: [Plot(figure: \"{}\", ...)]`",
