@@ -12,10 +12,22 @@ pub fn period(hz: f64, field: &'static str) -> Result<Nanos, FormError> {
     })
 }
 
-/// The physics step `s` written in the field `field`: a step that rounds to 0 ns would
-/// never advance the plant.
+/// The shortest physics step a file may ask for, ns (10 µs): a step of 1 ns would make
+/// a 15 s run take 1.5e10 steps, hanging `deft run` (found by the fuzzer); the plants'
+/// finest step in use is 100 µs.
+pub const MIN_PHYSICS_STEP_NS: Nanos = 10_000;
+
+/// The physics step `s` written in the field `field`: at least [`MIN_PHYSICS_STEP_NS`]
+/// (a step that rounds to 0 ns would never advance the plant at all).
 pub fn physics_step(s: f64, field: &'static str) -> Result<Nanos, FormError> {
-    seconds_to_nanos(s)
-        .filter(|&n| n > 0)
-        .ok_or_else(|| FormError::new(format!("{field} rounds to 0 ns")).at(&[Seg::Field(field)]))
+    let at = [Seg::Field(field)];
+    match seconds_to_nanos(s) {
+        Some(n) if n >= MIN_PHYSICS_STEP_NS => Ok(n),
+        Some(n) if n > 0 => Err(FormError::new(format!(
+            "{field} {s} s is shorter than the shortest physics step, 1e-5 s"
+        ))
+        .with_help("use a physics step of 1e-5 s (10 µs) or more")
+        .at(&at)),
+        _ => Err(FormError::new(format!("{field} rounds to 0 ns")).at(&at)),
+    }
 }

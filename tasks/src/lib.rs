@@ -16,6 +16,7 @@ pub mod diagram;
 pub mod docs;
 pub mod evaluate;
 pub mod format;
+pub mod fuzz;
 pub mod load;
 pub mod mcap_trace;
 pub mod measure;

@@ -236,3 +236,13 @@ fn the_box_is_listed_with_the_plant() {
     assert_eq!((opening.name, opening.default), ("opening", Some("0.06")));
     assert_eq!(opening.doc, " Jaw opening at time 0, m.");
 }
+
+/// Found by the fuzzer: a 1 ns physics step was accepted, and a run took 1e9 steps a
+/// simulated second (`deft run` hung).
+#[test]
+fn regression_a_physics_step_below_10_microseconds_is_rejected_at_its_field() {
+    let e = build_error("Integrator(physics_step: 1e-9)");
+    assert_eq!(e.at, [Seg::Field("physics_step")]);
+    assert!(e.message.contains("shortest physics step"), "{}", e.message);
+    assert!(read::<IntegratorForm>("Integrator(physics_step: 1e-5)").build().is_ok());
+}

@@ -1,0 +1,279 @@
+//! Fuzzing deft's loaders and runner (`deft_tasks::fuzz`): generated and mutated files
+//! must never panic, must load in under a second within a memory bound, and accepted
+//! scenarios must run without a non-finite command reaching the plant.
+//!
+//! The CI-sized run is `ci_run_of_100_000_cases_breaks_no_invariant`. The long run is
+//! ignored by default; its case count comes from `DEFT_FUZZ_CASES` (default 10 million)
+//! and its seed from `DEFT_FUZZ_SEED`:
+//!
+//! ```text
+//! DEFT_FUZZ_CASES=10000000 cargo test --release -p deft-tasks --test fuzz -- --ignored --nocapture
+//! ```
+//!
+//! Each crash the fuzzer found is a `regression_*` test below holding its minimal input.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use deft_tasks::fuzz::invariants::{Limits, MemoryProbe};
+use deft_tasks::fuzz::{self, Case, Finding, Harness};
+
+/// Counts, per thread, the bytes allocated and not yet freed, and their peak.
+struct Counting;
+
+thread_local! {
+    static LIVE: Cell<isize> = const { Cell::new(0) };
+    static PEAK: Cell<isize> = const { Cell::new(0) };
+}
+
+fn count(delta: isize) {
+    let _ = LIVE.try_with(|live| {
+        let now = live.get() + delta;
+        live.set(now);
+        let _ = PEAK.try_with(|peak| peak.set(peak.get().max(now)));
+    });
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        count(layout.size() as isize);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        count(-(layout.size() as isize));
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        count(new_size as isize - layout.size() as isize);
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static ALLOCATOR: Counting = Counting;
+
+fn reset_peak() {
+    let live = LIVE.with(Cell::get);
+    PEAK.with(|p| p.set(live));
+}
+
+/// The peak since the last reset, above what was live at the reset... measured from 0:
+/// what this thread held at most.
+fn peak_bytes() -> usize {
+    PEAK.with(Cell::get).max(0) as usize
+}
+
+/// The most a case may hold at once: 256 MiB (the input itself is at most 1 MiB).
+const MEMORY_LIMIT: usize = 256 << 20;
+
+const PROBE: MemoryProbe = MemoryProbe {
+    reset: reset_peak,
+    peak: peak_bytes,
+    limit: MEMORY_LIMIT,
+};
+
+fn library() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("library")
+}
+
+fn harness(name: &str) -> Harness {
+    let scratch = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("fuzz-{name}"));
+    let _ = std::fs::remove_dir_all(&scratch);
+    Harness::new(&library(), &scratch, Limits::default(), Some(PROBE)).expect("scratch library")
+}
+
+/// What a run of many cases saw.
+#[derive(Default)]
+struct Tally {
+    cases: u64,
+    accepted: u64,
+    ran: u64,
+    findings: Vec<(u64, String, Finding, Vec<u8>)>,
+}
+
+/// Checks cases `first..first + count` of `seed` on `threads` threads (case `i` on
+/// thread `i % threads`: the split does not change any case).
+fn fuzz_run(name: &str, seed: u64, count: u64, threads: u64) -> Tally {
+    let files = fuzz::mutate::library_files(&library()).expect("library");
+    let tallies: Vec<Tally> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..threads)
+            .map(|t| {
+                let files = &files;
+                s.spawn(move || {
+                    let mut h = harness(&format!("{name}-{t}"));
+                    let mut tally = Tally::default();
+                    let mut i = t;
+                    while i < count {
+                        let case: Case = fuzz::case(seed, i, files);
+                        if std::env::var_os("DEFT_FUZZ_TRACE").is_some() {
+                            eprintln!("start {i} {}", case.origin);
+                        }
+                        let t0 = Instant::now();
+                        let verdict = h.check(&case).expect("scratch write");
+                        if std::env::var_os("DEFT_FUZZ_SLOW").is_some() && t0.elapsed().as_secs_f64() > 0.05 {
+                            eprintln!("slow case {i} {:.3}s ran={} {}", t0.elapsed().as_secs_f64(), verdict.ran, case.origin);
+                        }
+                        tally.cases += 1;
+                        tally.accepted += u64::from(verdict.accepted);
+                        tally.ran += u64::from(verdict.ran);
+                        for f in verdict.findings {
+                            if tally.findings.len() < 50 {
+                                tally.findings.push((i, case.origin.clone(), f, case.bytes.clone()));
+                            }
+                        }
+                        i += threads;
+                    }
+                    tally
+                })
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    let mut all = Tally::default();
+    for t in tallies {
+        all.cases += t.cases;
+        all.accepted += t.accepted;
+        all.ran += t.ran;
+        all.findings.extend(t.findings);
+    }
+    all.findings.sort_by_key(|f| f.0);
+    all
+}
+
+fn report(tally: &Tally, elapsed: f64) -> String {
+    let mut text = format!(
+        "{} cases in {elapsed:.1} s ({:.0}/s): {} accepted, {} run, {} findings",
+        tally.cases,
+        tally.cases as f64 / elapsed,
+        tally.accepted,
+        tally.ran,
+        tally.findings.len()
+    );
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("fuzz-findings");
+    let _ = std::fs::create_dir_all(&dir);
+    for (i, origin, f, bytes) in &tally.findings {
+        let file = dir.join(format!("case-{i}.ron"));
+        let _ = std::fs::write(&file, bytes);
+        text += &format!("\ncase {i} ({origin}): {f:?}\n  input: {}", file.display());
+    }
+    text
+}
+
+fn threads() -> u64 {
+    std::thread::available_parallelism().map_or(1, |n| n.get() as u64)
+}
+
+#[test]
+fn ci_run_of_100_000_cases_breaks_no_invariant() {
+    let started = Instant::now();
+    let tally = fuzz_run("ci", 0xDEF7, 100_000, threads());
+    let text = report(&tally, started.elapsed().as_secs_f64());
+    eprintln!("{text}");
+    assert_eq!(tally.cases, 100_000);
+    assert!(tally.findings.is_empty(), "{text}");
+    // The run reaches the runner, not only the parser.
+    assert!(tally.ran > 100, "{text}");
+}
+
+#[test]
+#[ignore = "long: DEFT_FUZZ_CASES cases (default 10 million)"]
+fn long_run_breaks_no_invariant() {
+    let count = std::env::var("DEFT_FUZZ_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(10_000_000);
+    let seed = std::env::var("DEFT_FUZZ_SEED")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0x10_46);
+    let started = Instant::now();
+    let tally = fuzz_run("long", seed, count, threads());
+    let text = report(&tally, started.elapsed().as_secs_f64());
+    eprintln!("{text}");
+    assert!(tally.findings.is_empty(), "{text}");
+}
+
+/// Writes `text` as a scenario beside the library's scenarios and loads it.
+fn load_scenario_text(name: &str, text: &str) -> Result<(), String> {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("regression-{name}"));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("case.scenario.ron");
+    std::fs::write(&path, text).unwrap();
+    match deft_tasks::scenario::load_scenario(&path) {
+        Ok(_) => Ok(()),
+        Err(d) => Err(d.to_string()),
+    }
+}
+
+/// Found by the fuzzer (a library scenario with `physics_step: 1e-9`): the plant
+/// accepted a 1 ns step, and running 3 s of it took 3e9 physics steps, hanging the run.
+/// Now a located error at the field.
+#[test]
+fn regression_a_nanosecond_physics_step_is_a_located_error_not_a_hang() {
+    for plant in ["PlanarHand", "Integrator", "FingerRig"] {
+        let text = format!(
+            "Scenario(\n    name: \"s\",\n    plant: {plant}(physics_step: 1e-9),\n    task: Task(name: \"t\", root: Release()),\n    duration: 3.0,\n)"
+        );
+        let err = load_scenario_text(plant, &text).expect_err(plant);
+        assert!(err.contains("shortest physics step"), "{err}");
+        assert!(err.contains("case.scenario.ron:3:"), "{err}");
+    }
+}
+
+/// The harness catches a panic inside a case and reports its message, rather than
+/// dying or passing it (the detector the invariants rest on can fail).
+#[test]
+fn the_panic_detector_catches_a_deliberate_panic() {
+    let caught = deft_tasks::fuzz::invariants::guarded(|| -> u32 { panic!("deliberate {}", 42) });
+    let message = caught.expect_err("the panic is caught");
+    assert!(message.contains("deliberate 42"), "{message}");
+    assert!(message.contains("fuzz.rs"), "{message}");
+    assert_eq!(deft_tasks::fuzz::invariants::guarded(|| 7), Ok(7));
+}
+
+/// The memory probe sees what a case holds at its peak: a 64 MiB buffer held and freed
+/// shows as a peak of at least 64 MiB, and a reset starts afresh.
+#[test]
+fn the_memory_probe_measures_the_peak_of_this_thread() {
+    reset_peak();
+    let before = peak_bytes();
+    let big = vec![1u8; 64 << 20];
+    drop(std::hint::black_box(big));
+    assert!(peak_bytes() >= before + (64 << 20));
+    reset_peak();
+    assert!(peak_bytes() < before + (1 << 20));
+}
+
+/// Inputs over the size cap (1 MiB) are refused before they are parsed: the memory a
+/// load holds is bounded by the cap, not by the file.
+#[test]
+fn a_file_over_the_size_cap_is_refused_with_an_error() {
+    let huge = format!("Scenario(name: \"{}\")", "x".repeat(2 << 20));
+    let err = load_scenario_text("huge", &huge).expect_err("too big");
+    assert!(err.contains("MiB") || err.contains("bytes") || err.contains("large"), "{err}");
+}
+
+/// Every node, event, plant and expectation the registry lists appears in the
+/// generated files: the generator reads the registry, so a new kind is covered.
+#[test]
+fn the_generator_names_every_kind_the_registry_lists() {
+    use deft_tasks::registry::{EventSpec, NodeSpec, PlantChoice};
+    let mut text = String::new();
+    for i in 0..4000 {
+        let case = fuzz::case(1, 2 * i, &[]);
+        text += &String::from_utf8_lossy(&case.bytes);
+    }
+    let kinds = [
+        NodeSpec::docs(),
+        EventSpec::docs(),
+        PlantChoice::docs(),
+        deft_tasks::docs::expectations(),
+        deft_tasks::docs::metrics(),
+    ]
+    .concat();
+    for item in kinds {
+        assert!(text.contains(item.name), "{} is never generated", item.name);
+    }
+}
