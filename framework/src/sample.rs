@@ -49,7 +49,10 @@ impl<T: Copy> SampledChannel<T> {
     /// If `rate.period_ns` is zero (plants build their channels from validated specs).
     pub fn new(rate: SampleRate) -> Self {
         assert!(rate.period_ns > 0, "sample period must be positive");
-        let capacity = (rate.latency_ns / rate.period_ns) as usize + 2;
+        // Room for the samples in flight, but no more than a few thousand up front: a
+        // latency of a million periods (found by the fuzzer) reserved terabytes and
+        // aborted; past the cap the queue grows as the samples arrive.
+        let capacity = (rate.latency_ns / rate.period_ns).min(4096) as usize + 2;
         SampledChannel {
             rate,
             next_sample_ns: 0,

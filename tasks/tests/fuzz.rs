@@ -112,15 +112,27 @@ fn fuzz_run(name: &str, seed: u64, count: u64, threads: u64) -> Tally {
                         }
                         let t0 = Instant::now();
                         let verdict = h.check(&case).expect("scratch write");
-                        if std::env::var_os("DEFT_FUZZ_SLOW").is_some() && t0.elapsed().as_secs_f64() > 0.05 {
-                            eprintln!("slow case {i} {:.3}s ran={} {}", t0.elapsed().as_secs_f64(), verdict.ran, case.origin);
+                        if std::env::var_os("DEFT_FUZZ_SLOW").is_some()
+                            && t0.elapsed().as_secs_f64() > 0.05
+                        {
+                            eprintln!(
+                                "slow case {i} {:.3}s ran={} {}",
+                                t0.elapsed().as_secs_f64(),
+                                verdict.ran,
+                                case.origin
+                            );
                         }
                         tally.cases += 1;
                         tally.accepted += u64::from(verdict.accepted);
                         tally.ran += u64::from(verdict.ran);
                         for f in verdict.findings {
                             if tally.findings.len() < 50 {
-                                tally.findings.push((i, case.origin.clone(), f, case.bytes.clone()));
+                                tally.findings.push((
+                                    i,
+                                    case.origin.clone(),
+                                    f,
+                                    case.bytes.clone(),
+                                ));
                             }
                         }
                         i += threads;
@@ -252,7 +264,10 @@ fn the_memory_probe_measures_the_peak_of_this_thread() {
 fn a_file_over_the_size_cap_is_refused_with_an_error() {
     let huge = format!("Scenario(name: \"{}\")", "x".repeat(2 << 20));
     let err = load_scenario_text("huge", &huge).expect_err("too big");
-    assert!(err.contains("MiB") || err.contains("bytes") || err.contains("large"), "{err}");
+    assert!(
+        err.contains("MiB") || err.contains("bytes") || err.contains("large"),
+        "{err}"
+    );
 }
 
 /// Every node, event, plant and expectation the registry lists appears in the
@@ -276,4 +291,42 @@ fn the_generator_names_every_kind_the_registry_lists() {
     for item in kinds {
         assert!(text.contains(item.name), "{} is never generated", item.name);
     }
+}
+
+/// Found by the fuzzer (a library node test with `period: 18446744073709551615`): the
+/// tick bound was checked in seconds, but the run counted in nanoseconds, where the
+/// period overflowed to 1 ns; the run then reserved room for 1e9 ticks and the process
+/// aborted. Now a located error at `duration`.
+#[test]
+fn regression_a_period_too_long_for_nanoseconds_is_an_error_not_an_abort() {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("regression-period");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("case.test.ron");
+    let text = "NodeTest(\n    name: \"t\",\n    node: Release(),\n    period: 18446744073709551615,\n    duration: 1.0,\n    expect: [],\n)";
+    std::fs::write(&path, text).unwrap();
+    let err = match deft_tasks::node_test::load_node_test(&path) {
+        Ok(_) => panic!("accepted"),
+        Err(d) => d.to_string(),
+    };
+    assert!(err.contains("more than a node test runs"), "{err}");
+    assert!(err.contains("case.test.ron:5:"), "{err}");
+}
+
+/// Found by the fuzzer (a generated integrator with a huge `finger_force_latency`): the
+/// sensor channel reserved room for every sample in flight up front, latency / period
+/// of them, and the process aborted asking for terabytes. Now the reservation is capped
+/// and the scenario loads (and runs: the harness checks both).
+#[test]
+fn regression_a_latency_of_a_million_periods_does_not_abort_the_load() {
+    let text = "Scenario(name: \"s\", plant: Integrator(finger_force_latency: 1e6), task: Task(name: \"t\", root: Release()), duration: 1.0)";
+    let mut h = harness("latency");
+    let case = Case {
+        kind: fuzz::Kind::Scenario,
+        dir: String::new(),
+        bytes: text.as_bytes().to_vec(),
+        origin: "regression".into(),
+    };
+    let verdict = h.check(&case).unwrap();
+    assert!(verdict.accepted && verdict.ran, "{verdict:?}");
+    assert_eq!(verdict.findings, []);
 }

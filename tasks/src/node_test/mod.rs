@@ -69,7 +69,15 @@ pub struct TickRecord {
 pub fn load_node_test(path: &Path) -> Result<LoadedNodeTest, Diagnostics> {
     let parsed: Parsed<NodeTestSpec> = load(path)?;
     let mut c = parsed.checker();
-    let ticks = parsed.spec.duration / parsed.spec.period;
+    // Counted in nanoseconds as `run` counts them: a period too long to be one (found by
+    // the fuzzer: `period: 18446744073709551615`) would otherwise be run as 1 ns.
+    let ticks = match (
+        seconds_to_nanos(parsed.spec.period).filter(|&n| n > 0),
+        seconds_to_nanos(parsed.spec.duration),
+    ) {
+        (Some(period_ns), Some(end_ns)) => (end_ns / period_ns) as f64,
+        _ => f64::INFINITY,
+    };
     if ticks > MAX_TICKS as f64 {
         c.report(
             FormError::new(format!(
