@@ -330,3 +330,40 @@ fn regression_a_latency_of_a_million_periods_does_not_abort_the_load() {
     assert!(verdict.accepted && verdict.ran, "{verdict:?}");
     assert_eq!(verdict.findings, []);
 }
+
+/// Checks `text` as a scenario case in the library's top folder.
+fn check_scenario_case(name: &str, text: &str) -> deft_tasks::fuzz::Verdict {
+    let case = Case {
+        kind: fuzz::Kind::Scenario,
+        dir: String::new(),
+        bytes: text.as_bytes().to_vec(),
+        origin: "regression".into(),
+    };
+    harness(name).check(&case).unwrap()
+}
+
+/// Found by the fuzzer (generated case 38308 of the CI seed): an integrator tool
+/// starting at 1e308 m reached parry's box-box query and tripped its assertion. Now a
+/// located error at `tool_position`.
+#[test]
+fn regression_a_tool_position_of_1e308_is_an_error_not_a_parry_panic() {
+    let text = "Scenario(name: \"x\", plant: Integrator(tool_position: (0.0, -0.03, 1e308)), task: Task(name: \"t\", root: Release()), duration: 0.5)";
+    let verdict = check_scenario_case("tool-position", text);
+    assert_eq!(verdict.findings, []);
+    assert!(!verdict.accepted);
+    let err = load_scenario_text("tool-position", text).unwrap_err();
+    assert!(err.contains("tool_position"), "{err}");
+}
+
+/// Found by the fuzzer (generated case 42192): a `StayOnLine` direction with a 1e308
+/// component passed the non-zero check, normalised to zero, and the runner stopped the
+/// run for a non-finite command. Now a located error at `direction`.
+#[test]
+fn regression_a_direction_too_long_to_normalise_is_an_error_not_a_nan_command() {
+    let text = "Scenario(name: \"b\", plant: Integrator(), task: Task(name: \"t\", root: StayOnLine(point: (0.2, 0.0, 0.0), direction: (0.05, 0.2, -1e308))), duration: 0.5)";
+    let verdict = check_scenario_case("direction", text);
+    assert_eq!(verdict.findings, []);
+    assert!(!verdict.accepted);
+    let err = load_scenario_text("direction", text).unwrap_err();
+    assert!(err.contains("direction"), "{err}");
+}

@@ -103,10 +103,17 @@ pub fn non_negative_triple(name: &'static str, v: &(f64, f64, f64)) -> Result<()
     }
 }
 
-/// `#[check(nonzero_vector)]`: a direction must have a length.
+/// `#[check(nonzero_vector)]`: a direction must have a length, and one that can be
+/// computed: a component of 1e308 overflows the length to infinity, and the normalised
+/// direction to zero (found by the fuzzer: a `StayOnLine` sent a NaN command).
 pub fn nonzero_vector(name: &'static str, v: &(f64, f64, f64)) -> Result<(), FormError> {
     let norm = (v.0 * v.0 + v.1 * v.1 + v.2 * v.2).sqrt();
-    if norm.is_finite() && norm < 1e-9 {
+    let finite = v.0.is_finite() && v.1.is_finite() && v.2.is_finite();
+    if finite && norm == f64::INFINITY {
+        Err(FormError::new(format!(
+            "`{name}` is too long to normalise: give a direction of ordinary length"
+        )))
+    } else if norm.is_finite() && norm < 1e-9 {
         Err(FormError::new(format!(
             "`{name}` must be a non-zero direction"
         )))

@@ -111,6 +111,9 @@ fn positive_edges(name: &'static str, size: &(f64, f64, f64)) -> Result<(), Form
     }
 }
 
+/// How far from the base the tool may start, m, on each axis.
+const MAX_TOOL_DISTANCE_M: f64 = 100.0;
+
 impl IntegratorForm {
     /// The plant's configuration: the tool always points down, its z axis along
     /// −base z, its jaw axis (y) along −base y when the yaw is 0. Every other parameter
@@ -123,6 +126,15 @@ impl IntegratorForm {
             ))
             .at(&[Seg::Field("opening")])
             .also_at(&[Seg::Field("max_opening")], "the largest opening"));
+        }
+        // The plant's world is a table top: a start kilometres away is a typo, and one
+        // of 1e308 m overflowed parry's contact query into a panic (found by the fuzzer).
+        let (x, y, z) = self.tool_position;
+        if [x, y, z].iter().any(|c| c.abs() > MAX_TOOL_DISTANCE_M) {
+            return Err(FormError::new(format!(
+                "`tool_position` must lie within {MAX_TOOL_DISTANCE_M} m of the base on each axis"
+            ))
+            .at(&[Seg::Field("tool_position")]));
         }
         let d = IntegratorConfig::default();
         let pointing_down =

@@ -82,7 +82,11 @@ impl Catalogue {
         categories.insert("object", PlantChoice::parts());
         categories.insert("channel", crate::spec::ChannelSpec::docs());
         categories.insert("node expectation", crate::spec::NodeExpectation::docs());
-        let leaf_nodes = nodes.iter().filter(|i| !mentions_node(i)).copied().collect();
+        let leaf_nodes = nodes
+            .iter()
+            .filter(|i| !mentions_node(i))
+            .copied()
+            .collect();
         Catalogue {
             by_name,
             categories,
@@ -205,8 +209,8 @@ impl<'r> Generator<'r> {
     /// A category word (`node`, `number`, `text`, ...).
     fn word(&mut self, word: &str, depth: usize) -> String {
         match word {
-            "number" | "seconds" | "newtons" | "metres" | "newton_metres" | "min" | "max"
-            | "x" | "y" | "z" | "t" | "corner_hz" => return number(self.rng),
+            "number" | "seconds" | "newtons" | "metres" | "newton_metres" | "min" | "max" | "x"
+            | "y" | "z" | "t" | "corner_hz" => return number(self.rng),
             "whole number" | "i" => return whole(self.rng),
             "true" | "false" => return word.to_owned(),
             "text" | "target" => {

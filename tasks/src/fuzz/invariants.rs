@@ -116,7 +116,9 @@ fn install_panic_hook() {
                         .cloned()
                         .unwrap_or_else(|| "(no message)".into()),
                 };
-                let at = info.location().map_or(String::new(), |l| format!(" at {l}"));
+                let at = info
+                    .location()
+                    .map_or(String::new(), |l| format!(" at {l}"));
                 LAST_PANIC.with(|p| *p.borrow_mut() = Some(format!("{message}{at}")));
             } else {
                 previous(info);
@@ -201,7 +203,9 @@ impl Harness {
         let mut verdict = Verdict::default();
         let limits = self.limits;
         let plants = &self.plants;
-        let loaded = self.stage("load", limits.load, &mut verdict, || load(path, kind, plants));
+        let loaded = self.stage("load", limits.load, &mut verdict, || {
+            load(path, kind, plants)
+        });
         let Some(Some(loaded)) = loaded else {
             return verdict;
         };

@@ -102,7 +102,10 @@ fn token_at(bytes: &[u8], at: usize) -> (usize, usize) {
     if !word(bytes[at]) {
         return (at, at + 1);
     }
-    let start = (0..at).rev().find(|&i| !word(bytes[i])).map_or(0, |i| i + 1);
+    let start = (0..at)
+        .rev()
+        .find(|&i| !word(bytes[i]))
+        .map_or(0, |i| i + 1);
     let end = (at..bytes.len())
         .find(|&i| !word(bytes[i]))
         .unwrap_or(bytes.len());
