@@ -244,5 +244,9 @@ fn regression_a_physics_step_below_10_microseconds_is_rejected_at_its_field() {
     let e = build_error("Integrator(physics_step: 1e-9)");
     assert_eq!(e.at, [Seg::Field("physics_step")]);
     assert!(e.message.contains("shortest physics step"), "{}", e.message);
-    assert!(read::<IntegratorForm>("Integrator(physics_step: 1e-5)").build().is_ok());
+    assert!(
+        read::<IntegratorForm>("Integrator(physics_step: 1e-5)")
+            .build()
+            .is_ok()
+    );
 }

@@ -79,7 +79,7 @@ pub struct Case {
 /// library file for an odd one (or a generated one if `library` is empty).
 pub fn case(seed: u64, index: u64, library: &[mutate::LibraryFile]) -> Case {
     let mut rng = ChaCha8Rng::seed_from_u64(seed ^ index.wrapping_mul(0x9E37_79B9_7F4A_7C15));
-    if index % 2 == 0 || library.is_empty() {
+    if index.is_multiple_of(2) || library.is_empty() {
         generate::file(&mut rng)
     } else {
         mutate::mutate(&mut rng, library)
