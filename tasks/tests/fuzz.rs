@@ -2,7 +2,9 @@
 //! must never panic, must load in under a second within a memory bound, and accepted
 //! scenarios must run without a non-finite command reaching the plant.
 //!
-//! The CI-sized run is `ci_run_of_100_000_cases_breaks_no_invariant`. The long run is
+//! The CI-sized run is `ci_run_of_30_000_cases_breaks_no_invariant` (about 110 s on two
+//! cores: at some 270 cases a second, the 100,000 would add six minutes to CI).
+//! The long run is
 //! ignored by default; its case count comes from `DEFT_FUZZ_CASES` (default 10 million)
 //! and its seed from `DEFT_FUZZ_SEED`:
 //!
@@ -178,12 +180,12 @@ fn threads() -> u64 {
 }
 
 #[test]
-fn ci_run_of_100_000_cases_breaks_no_invariant() {
+fn ci_run_of_30_000_cases_breaks_no_invariant() {
     let started = Instant::now();
-    let tally = fuzz_run("ci", 0xDEF7, 100_000, threads());
+    let tally = fuzz_run("ci", 0xDEF7, 30_000, threads());
     let text = report(&tally, started.elapsed().as_secs_f64());
     eprintln!("{text}");
-    assert_eq!(tally.cases, 100_000);
+    assert_eq!(tally.cases, 30_000);
     assert!(tally.findings.is_empty(), "{text}");
     // The run reaches the runner, not only the parser.
     assert!(tally.ran > 100, "{text}");
