@@ -29,6 +29,7 @@ pub mod percepts;
 pub mod phases;
 pub mod plant;
 pub mod runner;
+pub mod safety;
 pub mod sample;
 pub mod store;
 pub mod testing;
@@ -61,6 +62,7 @@ pub use phases::{
 };
 pub use plant::{ContactPoint, GroundTruth, Plant, PlantSpec, SensorSpec};
 pub use runner::{FailReason, Outcome, RunConfig, Runner};
+pub use safety::{Limit, LimitsForm, SafetyLimits, SafetyMonitor, SafetyStop};
 pub use sample::{SampleRate, SampledChannel, Stamped};
 pub use time::{Nanos, hertz_to_period, nanos_to_seconds, seconds_to_nanos};
 pub use trace::{Trace, TraceRow};

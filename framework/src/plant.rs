@@ -4,10 +4,11 @@
 use nalgebra::{Isometry3, Vector3};
 
 use crate::axes::AxisSet;
-use crate::command::{Command, ModeSet};
+use crate::command::{AxisVector, Command, ModeSet};
 use crate::needs::Needs;
 use crate::percepts::{Column, N_FINGERS, Percepts};
 use crate::percepts::{SensorKind, SensorSet};
+use crate::safety::SafetyLimits;
 use crate::sample::SampleRate;
 use crate::time::Nanos;
 
@@ -38,6 +39,13 @@ pub struct PlantSpec {
     /// Up in the base frame: the unit vector against gravity (how far an object was
     /// lifted is measured along it).
     pub up_in_base: Vector3<f64>,
+    /// The safety layer's default limits for this plant, from its hardware (a scenario's
+    /// `limits:` overrides them field by field).
+    pub safety: SafetyLimits,
+    /// Largest command magnitude per axis of the command space (m/s, rad/s; the grip in
+    /// the plant's grip unit per second): the control loop clamps every command to it.
+    /// `f64::INFINITY` on an axis the plant rates no limit for.
+    pub max_command: AxisVector,
 }
 
 impl PlantSpec {

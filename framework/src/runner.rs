@@ -6,6 +6,7 @@ use crate::effort::Effort;
 use crate::node::{Node, Status, TickContext, TickLog};
 use crate::percepts::Percepts;
 use crate::plant::Plant;
+use crate::safety::{SafetyLimits, SafetyMonitor, SafetyStop};
 use crate::time::Nanos;
 use crate::trace::{Trace, TraceRow};
 
@@ -19,7 +20,7 @@ pub struct RunConfig {
 }
 
 /// Why a run failed.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub enum FailReason {
     /// The task's root node reported `Failed` (a `Fail` target, a guard, an unhandled
     /// node failure).
@@ -30,10 +31,12 @@ pub enum FailReason {
     EffortOverflow,
     /// The task produced a NaN or infinite command.
     NonFiniteCommand,
+    /// The safety layer saw a sensed quantity cross its limit.
+    Safety(SafetyStop),
 }
 
 /// How a run ended.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub enum Outcome {
     /// The task succeeded.
     Succeeded,
@@ -62,6 +65,7 @@ impl std::fmt::Display for Outcome {
             Outcome::Failed(FailReason::NonFiniteCommand) => {
                 f.write_str("failed: non-finite command")
             }
+            Outcome::Failed(FailReason::Safety(stop)) => write!(f, "failed: safety stop, {stop}"),
         }
     }
 }
@@ -80,16 +84,31 @@ pub struct Runner<'a> {
     end_ns: Nanos,
     period_ns: Nanos,
     actuated: crate::axes::AxisSet,
+    max_command: AxisVector,
     modes: ModeSet,
+    safety: SafetyMonitor,
     trace: Trace,
     outcome: Option<Outcome>,
 }
 
 impl<'a> Runner<'a> {
-    /// Resets the plant with the seed, senses at time 0 and starts the root node.
+    /// Resets the plant with the seed, senses at time 0 and starts the root node; the
+    /// safety layer holds the run to the plant's default limits.
     pub fn new(plant: &'a mut dyn Plant, root: &'a mut dyn Node, config: RunConfig) -> Self {
+        let limits = plant.spec().safety;
+        Self::with_limits(plant, root, config, limits)
+    }
+
+    /// [`Runner::new`] with the safety layer holding the run to `limits`.
+    pub fn with_limits(
+        plant: &'a mut dyn Plant,
+        root: &'a mut dyn Node,
+        config: RunConfig,
+        limits: SafetyLimits,
+    ) -> Self {
         plant.reset(config.seed);
         let spec = plant.spec();
+        let max_command = spec.max_command;
         let period_ns = spec.control_period_ns.max(1);
         let (actuated, modes) = (spec.actuated, spec.modes.union(ModeSet::VELOCITY));
         let ticks = config.duration_ns.div_ceil(period_ns) as usize + 1;
@@ -115,7 +134,9 @@ impl<'a> Runner<'a> {
             end_ns: config.duration_ns,
             period_ns,
             actuated,
+            max_command,
             modes,
+            safety: SafetyMonitor::new(limits),
             trace,
             outcome: None,
         }
@@ -131,6 +152,11 @@ impl<'a> Runner<'a> {
         self.effort.clear();
         self.log.clear();
         self.percepts.time_ns = self.now_ns;
+        // The reflex comes before the task: a limit crossed stops the run on the tick
+        // that senses it, and the task is not asked for another command.
+        if let Some(stop) = self.safety.check(&self.percepts) {
+            return Some(self.safety_stop(stop));
+        }
         let ctx = TickContext {
             now_ns: self.now_ns,
             period_ns: self.period_ns,
@@ -169,6 +195,35 @@ impl<'a> Runner<'a> {
         None
     }
 
+    /// Ends the run for a limit crossed: the tick is recorded with a zero command, the
+    /// `SafetyStop` event and status `Failed`, and the task is halted.
+    fn safety_stop(&mut self, stop: SafetyStop) -> Outcome {
+        self.log
+            .note_events(crate::event_kind::EventSet::of(SafetyStop::EVENT));
+        self.trace.safety_stop = Some(stop);
+        self.trace.record(TraceRow {
+            time_ns: self.now_ns,
+            phase: self.trace.rows().last().and_then(|r| r.phase),
+            events: self.log.events(),
+            writes: self.log.writes(),
+            status: Status::Failed,
+            command: AxisVector::zeros(),
+            mode: ModeKind::Velocity,
+            percepts: self.percepts,
+            truth: self.plant.ground_truth(),
+        });
+        let ctx = TickContext {
+            now_ns: self.now_ns,
+            period_ns: self.period_ns,
+            percepts: &self.percepts,
+            log: &self.log,
+        };
+        self.root.halt(&ctx);
+        let outcome = Outcome::Failed(FailReason::Safety(stop));
+        self.outcome = Some(outcome);
+        outcome
+    }
+
     /// Runs until the task ends or times out.
     pub fn run(mut self) -> (Outcome, Trace) {
         loop {
@@ -196,9 +251,13 @@ impl<'a> Runner<'a> {
         // the task, not something to drop silently.
         let finite = velocity.iter().all(|v| v.is_finite());
         for axis in Axis::ALL {
+            let i = axis.index();
             if !self.actuated.contains(axis) || !finite {
-                velocity[axis.index()] = 0.0;
+                velocity[i] = 0.0;
             }
+            // The plant's declared command limits: a task never asks for more than the
+            // hardware is rated for, whatever its gains.
+            velocity[i] = velocity[i].clamp(-self.max_command[i], self.max_command[i]);
         }
         let mode = self.effort.mode().unwrap_or(ControlMode::Velocity);
         let fault = if self.effort.overflowed() {

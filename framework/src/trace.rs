@@ -46,6 +46,9 @@ pub struct Trace {
     pub stored_names: Vec<String>,
     /// The plant's up direction in its base frame ([`crate::PlantSpec::up_in_base`]).
     pub up_in_base: nalgebra::Vector3<f64>,
+    /// Why the safety layer stopped the run, if it did (the last row carries the
+    /// `SafetyStop` event).
+    pub safety_stop: Option<crate::safety::SafetyStop>,
     rows: Vec<TraceRow>,
 }
 
@@ -56,6 +59,7 @@ impl Trace {
             phase_names,
             stored_names: Vec::new(),
             up_in_base: nalgebra::Vector3::z(),
+            safety_stop: None,
             rows: Vec::with_capacity(ticks),
         }
     }

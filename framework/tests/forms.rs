@@ -432,6 +432,8 @@ fn plant(sensors: &[SensorKind]) -> PlantSpec {
         physics_step_ns: 1_000_000,
         control_period_ns: 1_000_000,
         up_in_base: nalgebra::Vector3::z(),
+        safety: deft_framework::SafetyLimits::default(),
+        max_command: deft_framework::AxisVector::repeat(f64::INFINITY),
     }
 }
 

@@ -281,6 +281,7 @@ pub fn files() -> Vec<ItemDoc> {
     vec![
         TaskSpec::DOC,
         ScenarioSpec::DOC,
+        deft_framework::LimitsForm::DOC,
         deft_framework::PhaseForm::<NodeSpec, EventSpec>::DOC,
         ThesisRowSpec::DOC,
         crate::spec::PlotSpec::DOC,

@@ -110,10 +110,12 @@ pub fn run(scenario: &mut LoadedScenario, seed: Option<u64>) -> RunReport {
     let duration_ns = seconds_to_nanos(scenario.spec.duration).unwrap_or(u64::MAX / 4);
     let plant_name = scenario.plant.spec().name;
     let started = Instant::now();
-    let runner = Runner::new(
+    let limits = scenario.spec.limits.over(scenario.plant.spec().safety);
+    let runner = Runner::with_limits(
         scenario.plant.as_mut(),
         scenario.root.as_mut(),
         RunConfig { duration_ns, seed },
+        limits,
     );
     let (outcome, trace) = runner.run();
     let wall_time_s = started.elapsed().as_secs_f64();

@@ -259,6 +259,8 @@ impl NoisyIntegrator {
             physics_step_ns: Self::PHYSICS_STEP_NS,
             control_period_ns: Self::CONTROL_PERIOD_NS,
             up_in_base: nalgebra::Vector3::z(),
+            safety: deft_framework::SafetyLimits::default(),
+            max_command: deft_framework::AxisVector::repeat(f64::INFINITY),
         };
         NoisyIntegrator {
             spec,

@@ -58,6 +58,46 @@ pub struct PlanarHand {
     seed: u64,
 }
 
+/// Distance, m, in which the drives at their peak force must be able to stop a
+/// fingertip: the safety speed limit is the speed that takes this far to stop. 5 mm is
+/// about the depth of a fingertip's rubber and the clearance the tasks approach with.
+const STOP_DISTANCE_M: f64 = 0.005;
+
+/// The hand's safety defaults, from its drives: no fingertip can push harder than the
+/// drive's peak force (3.5 N by default, §5.3.1), so a sensed force above it (on one
+/// finger, or both as the squeeze) means something else is pushing; no fingertip can be
+/// accelerated harder than that force moves its own mass (3.5 N / 0.03 kg ≈ 117 m/s²);
+/// and no faster than the drives can stop within [`STOP_DISTANCE_M`]
+/// (`√(2·a·d)` ≈ 1.1 m/s). The hand has no wrist sensor.
+fn safety_limits(config: &PlanarHandConfig) -> deft_framework::SafetyLimits {
+    let drive = &config.hand.drive;
+    let peak_force_n = drive.peak_tip_force_n;
+    let acceleration_m_s2 = peak_force_n / drive.tip_mass_kg.max(1e-6);
+    deft_framework::SafetyLimits {
+        contact_force_n: Some(peak_force_n),
+        grip_force_n: Some(peak_force_n),
+        tool_speed_m_s: Some((2.0 * acceleration_m_s2 * STOP_DISTANCE_M).sqrt()),
+        tool_acceleration_m_s2: Some(acceleration_m_s2),
+        wrist_force_n: None,
+        wrist_torque_nm: None,
+    }
+}
+
+/// The hand's command limits: the tool and jaw no faster than the safety speed, and the
+/// tool's turn no faster than that speed at a fingertip 25 mm from the tool origin (half
+/// the hand's widest grasp).
+fn max_command(config: &PlanarHandConfig) -> deft_framework::AxisVector {
+    let speed_m_s = safety_limits(config)
+        .tool_speed_m_s
+        .unwrap_or(f64::INFINITY);
+    let mut max = deft_framework::AxisVector::repeat(f64::INFINITY);
+    for axis in [Axis::Vx, Axis::Vy, Axis::Grip] {
+        max[axis.index()] = speed_m_s;
+    }
+    max[Axis::Wz.index()] = speed_m_s / 0.025;
+    max
+}
+
 impl PlanarHand {
     /// The plant built from `config`, reset with seed 0.
     pub fn new(config: PlanarHandConfig) -> Result<Self, PlanarHandError> {
@@ -97,6 +137,8 @@ impl PlanarHand {
             physics_step_ns: config.physics_step_ns,
             control_period_ns: config.control_period_ns,
             up_in_base: nalgebra::Vector3::x(),
+            safety: safety_limits(&config),
+            max_command: max_command(&config),
         };
         let mut plant = PlanarHand {
             hand: Hand::new(&config.hand, [surface.radius_m; N_FINGERS]),

@@ -35,6 +35,37 @@ pub struct IntegratorPlant {
     sensors: Sensors,
 }
 
+/// The integrator's safety defaults. Its jaws are kinematic with a penalty contact and
+/// no drive rating, so the force limits are set at 20 N, about nine times the 2.2 N grasp
+/// of §4.3 and far below what crushes the shipped objects. The tool cannot outrun its
+/// own speed limit, so a sensed speed 1.5 times that means the pose sensor or the world
+/// is wrong. No acceleration limit: a pure integrator (§4.2.1) steps its velocity with
+/// every command, so its acceleration is unbounded by design. No wrist sensor.
+fn safety_limits(config: &IntegratorConfig) -> deft_framework::SafetyLimits {
+    deft_framework::SafetyLimits {
+        contact_force_n: Some(20.0),
+        grip_force_n: Some(20.0),
+        tool_speed_m_s: Some(1.5 * config.max_linear_speed_m_s),
+        tool_acceleration_m_s2: None,
+        wrist_force_n: None,
+        wrist_torque_nm: None,
+    }
+}
+
+/// The integrator's command limits per axis: a backstop against a runaway gain at four
+/// times its Cartesian speed limits. The plant applies those limits itself, scaling the
+/// linear and the angular part each as a vector to keep its direction; clamping an axis
+/// at the limit itself would bend the path the plant would only have slowed (the vision
+/// servo of `reach_and_grasp` asks 0.65 m/s of one axis).
+fn max_command(config: &IntegratorConfig) -> AxisVector {
+    let (v, w, g) = (
+        4.0 * config.max_linear_speed_m_s,
+        4.0 * config.max_angular_speed_rad_s,
+        4.0 * config.max_grip_speed_m_s,
+    );
+    AxisVector::from_column_slice(&[v, v, v, w, w, w, g])
+}
+
 impl IntegratorPlant {
     /// A plant built from a validated `config`, reset with seed 0.
     pub fn new(config: IntegratorConfig) -> Result<Self, IntegratorConfigError> {
@@ -48,6 +79,8 @@ impl IntegratorPlant {
             physics_step_ns: config.physics_step_ns,
             control_period_ns: config.control_period_ns,
             up_in_base: nalgebra::Vector3::z(),
+            safety: safety_limits(&config),
+            max_command: max_command(&config),
         };
         let mut plant = IntegratorPlant {
             config,

@@ -40,6 +40,34 @@ pub struct FingerRig {
     position: SampledChannel<ToolState>,
 }
 
+/// The rig's safety defaults. The stage cannot outrun its own speed and acceleration
+/// limits, so a sensed speed 1.5 times the limit, or a sensed acceleration 10 times it,
+/// means the position sensor or the world is wrong (differencing 1 kHz-class position
+/// samples over a velocity corner reads several times the true acceleration, hence the
+/// wide margin). The fixtures press the fingertip by design (the thesis's pins and boxes
+/// load it with up to 4 N), so the fingertip force limit is 10 N: above every
+/// characterisation load, below what damages a rubber fingertip. One finger: no grip.
+fn safety_limits(config: &FingerRigConfig) -> deft_framework::SafetyLimits {
+    deft_framework::SafetyLimits {
+        contact_force_n: Some(10.0),
+        grip_force_n: None,
+        tool_speed_m_s: Some(1.5 * config.stage.max_speed_m_s),
+        tool_acceleration_m_s2: Some(10.0 * config.stage.max_acceleration_m_s2),
+        wrist_force_n: None,
+        wrist_torque_nm: None,
+    }
+}
+
+/// The rig's command limits: each stage axis no faster than the stage's speed limit
+/// (which the stage then applies to the vector, keeping its direction).
+fn max_command(config: &FingerRigConfig) -> deft_framework::AxisVector {
+    let mut max = deft_framework::AxisVector::repeat(f64::INFINITY);
+    for axis in [Axis::Vx, Axis::Vy] {
+        max[axis.index()] = config.stage.max_speed_m_s;
+    }
+    max
+}
+
 impl FingerRig {
     /// A rig built from a validated `config`, reset with seed 0. Building a tactile
     /// fingertip calibrates its array (a few milliseconds).
@@ -71,6 +99,8 @@ impl FingerRig {
             physics_step_ns: config.physics_step_ns,
             control_period_ns: config.control_period_ns,
             up_in_base: nalgebra::Vector3::z(),
+            safety: safety_limits(&config),
+            max_command: max_command(&config),
         };
         let mut rig = FingerRig {
             config,

@@ -79,6 +79,7 @@ pub fn json(path: &Path, r: &RunReport) -> serde_json::Value {
         "seed": r.seed,
         "outcome": r.outcome.to_string(),
         "succeeded": r.outcome == deft_framework::Outcome::Succeeded,
+        "safety_stop": r.trace.safety_stop,
         "sim_time_s": r.metrics.end_time_s,
         "wall_time_s": r.wall_time_s,
         "ticks": r.trace.rows().len(),

@@ -1,5 +1,6 @@
 //! The scenario file format.
 
+use deft_framework::LimitsForm;
 use deft_framework::form::check::{non_empty, positive};
 use deft_framework::form::{FormError, FormValue};
 use serde::Deserialize;
@@ -26,6 +27,9 @@ deft_framework::form! {
         /// Simulated time after which the run stops as timed out, s.
         #[check(positive)]
         duration: f64,
+        /// The safety layer's limits (`Limits(contact_force: 2.0, ...)`); a limit left
+        /// out is the plant's default. Crossing one stops the run as failed.
+        limits: LimitsForm = LimitsForm::default(),
         /// What the run must show, checked by `deft test`.
         expect: Vec<Expectation> = Vec::new(),
         /// Thesis results this run reproduces, reported by `deft reproduce`.
