@@ -48,7 +48,7 @@ impl SafetyMonitor {
     pub fn check(&mut self, percepts: &Percepts) -> Option<SafetyStop> {
         let l = self.limits;
         let stop = |limit, value: f64, max: Option<f64>| match max {
-            Some(max) if !(value <= max) => Some(SafetyStop {
+            Some(max) if value > max || value.is_nan() => Some(SafetyStop {
                 limit,
                 value,
                 max,

@@ -273,6 +273,18 @@ impl NoisyIntegrator {
         }
     }
 
+    /// The plant declares `max_m_s` as its command limit on `vx`.
+    pub fn with_max_vx(mut self, max_m_s: f64) -> Self {
+        self.spec.max_command[Axis::Vx.index()] = max_m_s;
+        self
+    }
+
+    /// The plant declares `limits` as its safety defaults.
+    pub fn with_safety(mut self, limits: deft_framework::SafetyLimits) -> Self {
+        self.spec.safety = limits;
+        self
+    }
+
     /// Both fingers sense `force(t)` newtons.
     pub fn with_finger_force(mut self, force: fn(Nanos) -> f64) -> Self {
         self.finger_force = force;
