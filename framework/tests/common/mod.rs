@@ -259,6 +259,8 @@ impl NoisyIntegrator {
             physics_step_ns: Self::PHYSICS_STEP_NS,
             control_period_ns: Self::CONTROL_PERIOD_NS,
             up_in_base: nalgebra::Vector3::z(),
+            safety: deft_framework::SafetyLimits::default(),
+            max_command: deft_framework::AxisVector::repeat(f64::INFINITY),
         };
         NoisyIntegrator {
             spec,
@@ -269,6 +271,18 @@ impl NoisyIntegrator {
             rng: TestRng::new(0),
             tool: SampledChannel::new(rate),
         }
+    }
+
+    /// The plant declares `max_m_s` as its command limit on `vx`.
+    pub fn with_max_vx(mut self, max_m_s: f64) -> Self {
+        self.spec.max_command[Axis::Vx.index()] = max_m_s;
+        self
+    }
+
+    /// The plant declares `limits` as its safety defaults.
+    pub fn with_safety(mut self, limits: deft_framework::SafetyLimits) -> Self {
+        self.spec.safety = limits;
+        self
     }
 
     /// Both fingers sense `force(t)` newtons.
