@@ -2,11 +2,11 @@
 //! must never panic, must load in under a second within a memory bound, and accepted
 //! scenarios must run without a non-finite command reaching the plant.
 //!
-//! The CI-sized run is `ci_run_of_30_000_cases_breaks_no_invariant` (about 110 s on two
-//! cores: at some 270 cases a second, the issue's 100,000 would add six minutes to CI).
-//! The long run is
-//! ignored by default; its case count comes from `DEFT_FUZZ_CASES` (default 10 million)
-//! and its seed from `DEFT_FUZZ_SEED`:
+//! The CI-sized run is `ci_run_of_100_000_cases_breaks_no_invariant` (about two
+//! minutes on two cores in the test profile). The long run is ignored by default; its
+//! case count comes from `DEFT_FUZZ_CASES` (default 10 million), its first case from
+//! `DEFT_FUZZ_FIRST` (default 0, so a long run can be done in slices) and its seed from
+//! `DEFT_FUZZ_SEED`; it prints each thread's count every million cases:
 //!
 //! ```text
 //! DEFT_FUZZ_CASES=10000000 cargo test --release -p deft-tasks --test fuzz -- --ignored --nocapture
@@ -96,8 +96,16 @@ struct Tally {
 }
 
 /// Checks cases `first..first + count` of `seed` on `threads` threads (case `i` on
-/// thread `i % threads`: the split does not change any case).
-fn fuzz_run(name: &str, seed: u64, count: u64, threads: u64) -> Tally {
+/// thread `i % threads`: the split does not change any case). With `progress`, each
+/// thread prints its count every million cases, so a long run shows how far it got.
+fn fuzz_run(
+    name: &str,
+    seed: u64,
+    (first, count): (u64, u64),
+    threads: u64,
+    progress: bool,
+) -> Tally {
+    let end = first + count;
     let files = fuzz::mutate::library_files(&library()).expect("library");
     let tallies: Vec<Tally> = std::thread::scope(|s| {
         let handles: Vec<_> = (0..threads)
@@ -106,8 +114,8 @@ fn fuzz_run(name: &str, seed: u64, count: u64, threads: u64) -> Tally {
                 s.spawn(move || {
                     let mut h = harness(&format!("{name}-{t}"));
                     let mut tally = Tally::default();
-                    let mut i = t;
-                    while i < count {
+                    let mut i = first + t;
+                    while i < end {
                         let case: Case = fuzz::case(seed, i, files);
                         if std::env::var_os("DEFT_FUZZ_TRACE").is_some() {
                             eprintln!("start {i} {}", case.origin);
@@ -125,6 +133,13 @@ fn fuzz_run(name: &str, seed: u64, count: u64, threads: u64) -> Tally {
                             );
                         }
                         tally.cases += 1;
+                        if progress && tally.cases.is_multiple_of(1_000_000) {
+                            eprintln!(
+                                "thread {t}: {} cases, {} findings, up to case {i}",
+                                tally.cases,
+                                tally.findings.len()
+                            );
+                        }
                         tally.accepted += u64::from(verdict.accepted);
                         tally.ran += u64::from(verdict.ran);
                         for f in verdict.findings {
@@ -180,12 +195,12 @@ fn threads() -> u64 {
 }
 
 #[test]
-fn ci_run_of_30_000_cases_breaks_no_invariant() {
+fn ci_run_of_100_000_cases_breaks_no_invariant() {
     let started = Instant::now();
-    let tally = fuzz_run("ci", 0xDEF7, 30_000, threads());
+    let tally = fuzz_run("ci", 0xDEF7, (0, 100_000), threads(), false);
     let text = report(&tally, started.elapsed().as_secs_f64());
     eprintln!("{text}");
-    assert_eq!(tally.cases, 30_000);
+    assert_eq!(tally.cases, 100_000);
     assert!(tally.findings.is_empty(), "{text}");
     // The run reaches the runner, not only the parser.
     assert!(tally.ran > 100, "{text}");
@@ -202,8 +217,12 @@ fn long_run_breaks_no_invariant() {
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(0x10_46);
+    let first = std::env::var("DEFT_FUZZ_FIRST")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0);
     let started = Instant::now();
-    let tally = fuzz_run("long", seed, count, threads());
+    let tally = fuzz_run("long", seed, (first, count), threads(), true);
     let text = report(&tally, started.elapsed().as_secs_f64());
     eprintln!("{text}");
     assert!(tally.findings.is_empty(), "{text}");

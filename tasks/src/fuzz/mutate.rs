@@ -126,6 +126,16 @@ fn tokens(bytes: &[u8], want: impl Fn(&[u8]) -> bool) -> Vec<(usize, usize)> {
     found
 }
 
+/// Replaces `range` of `bytes` by `with`, copying slices (`Vec::splice` moves a
+/// megabyte-long insertion byte by byte).
+fn replace(bytes: &mut Vec<u8>, range: std::ops::Range<usize>, with: &[u8]) {
+    let mut out = Vec::with_capacity(bytes.len() - range.len() + with.len());
+    out.extend_from_slice(&bytes[..range.start]);
+    out.extend_from_slice(with);
+    out.extend_from_slice(&bytes[range.end..]);
+    *bytes = out;
+}
+
 /// Applies `mutation` to `bytes`.
 pub fn apply(rng: &mut ChaCha8Rng, mutation: Mutation, bytes: &mut Vec<u8>) {
     if bytes.is_empty() {
@@ -141,14 +151,14 @@ pub fn apply(rng: &mut ChaCha8Rng, mutation: Mutation, bytes: &mut Vec<u8>) {
         Mutation::DuplicateToken => {
             let (start, end) = token_at(bytes, at);
             let token = bytes[start..end].to_vec();
-            bytes.splice(end..end, token);
+            replace(bytes, end..end, &token);
         }
         Mutation::ExtremeNumber => {
             let numbers = tokens(bytes, |t| t[0].is_ascii_digit() || t.starts_with(b"-"));
             if !numbers.is_empty() {
                 let (start, end) = *pick(rng, &numbers);
                 let extreme = (*pick(rng, EXTREME_NUMBERS)).as_bytes().to_vec();
-                bytes.splice(start..end, extreme);
+                replace(bytes, start..end, &extreme);
             }
         }
         Mutation::SwapName => {
@@ -159,7 +169,7 @@ pub fn apply(rng: &mut ChaCha8Rng, mutation: Mutation, bytes: &mut Vec<u8>) {
                 let mut all: Vec<&str> = catalogue.by_name.keys().copied().collect();
                 all.sort_unstable();
                 let name = pick(rng, &all).as_bytes().to_vec();
-                bytes.splice(start..end, name);
+                replace(bytes, start..end, &name);
             }
         }
         Mutation::DeepNesting => {
@@ -167,7 +177,7 @@ pub fn apply(rng: &mut ChaCha8Rng, mutation: Mutation, bytes: &mut Vec<u8>) {
             let units: [&[u8]; 4] = [b"[", b"(", b"Serial([", b"Some("];
             let unit = *pick(rng, &units);
             let nest = unit.repeat(depth);
-            bytes.splice(at..at, nest);
+            replace(bytes, at..at, &nest);
         }
         Mutation::HugeString => {
             let len = *pick(rng, &[10_000, 500_000, (1 << 20) + 1]);
@@ -175,12 +185,12 @@ pub fn apply(rng: &mut ChaCha8Rng, mutation: Mutation, bytes: &mut Vec<u8>) {
             s.extend(std::iter::repeat_n(b'a', len));
             s.push(b'"');
             let (start, end) = token_at(bytes, at);
-            bytes.splice(start..end, s);
+            replace(bytes, start..end, &s);
         }
         Mutation::InvalidUtf8 => {
             let bads: [&[u8]; 4] = [&[0xff], &[0xc3], &[0xed, 0xa0, 0x80], &[0xf8]];
             let bad = *pick(rng, &bads);
-            bytes.splice(at..at, bad.iter().copied());
+            replace(bytes, at..at, bad);
         }
         Mutation::Truncate => bytes.truncate(at),
     }

@@ -41,7 +41,7 @@ use ron::error::{Error, Position, SpannedError};
 
 use super::diagnostic::Diagnostic;
 use super::file::SourceFile;
-use super::lexer::{start_of_closed_value, tokenize};
+use super::lexer::{Token, start_of_closed_value, tokenize};
 use super::location::Location;
 use super::suggest::{did_you_mean, nearest};
 
@@ -84,9 +84,13 @@ pub fn from_source<T: DeserializeOwned>(
 /// See the [module docs](self) for where each points.
 pub fn from_ron_error(file: &SourceFile, err: &SpannedError) -> Diagnostic {
     let text = &file.text;
+    // Tokenised once: the text may be large (a fuzzed file of a megabyte), and several
+    // of the locators below need its tokens.
+    let tokens = tokenize(text);
+    let tokens = tokens.as_slice();
     let span_start = location(err.span.start);
     let end = location(err.span.end);
-    let start = token_start(text, skip_blanks(text, span_start));
+    let start = token_start(text, tokens, skip_blanks(text, span_start));
     let at = |loc: Location, message: String| Diagnostic::at(file, loc, message);
     match &err.code {
         Error::NoSuchEnumVariant {
@@ -124,7 +128,7 @@ pub fn from_ron_error(file: &SourceFile, err: &SpannedError) -> Diagnostic {
             d
         }
         Error::MissingStructField { field, outer } => at(
-            start_of_closed(text, span_start, end),
+            start_of_closed(text, tokens, span_start, end),
             format!("missing field `{field}`{}", in_outer(outer)),
         ),
         Error::DuplicateStructField { field, outer } => at(
@@ -132,7 +136,7 @@ pub fn from_ron_error(file: &SourceFile, err: &SpannedError) -> Diagnostic {
             format!("duplicate field `{field}`{}", in_outer(outer)),
         ),
         Error::ExpectedDifferentLength { .. } => at(
-            start_of_closed(text, span_start, end),
+            start_of_closed(text, tokens, span_start, end),
             ron_message(&err.code),
         ),
         Error::ExpectedDifferentStructName { expected, found } => {
@@ -163,7 +167,7 @@ pub fn from_ron_error(file: &SourceFile, err: &SpannedError) -> Diagnostic {
             d
         }
         Error::ExpectedComma => at(
-            after_previous_token(text, span_start),
+            after_previous_token(text, tokens, span_start),
             ron_message(&err.code),
         )
         .with_help("separate fields and items with `,`"),
@@ -180,7 +184,7 @@ pub fn from_ron_error(file: &SourceFile, err: &SpannedError) -> Diagnostic {
             // the value it closes instead.
             let closes = text[start.to_offset(text)..].starts_with([')', ']']);
             let start = if closes {
-                start_of_closed(text, start, start)
+                start_of_closed(text, tokens, start, start)
             } else {
                 start
             };
@@ -213,9 +217,9 @@ fn skip_blanks(text: &str, loc: Location) -> Location {
 
 /// The start of the token `loc` is inside of (ron points after the opening
 /// quote of a string, or after the `-` of a number), else `loc`.
-fn token_start(text: &str, loc: Location) -> Location {
+fn token_start(text: &str, tokens: &[Token], loc: Location) -> Location {
     let offset = loc.to_offset(text);
-    tokenize(text)
+    tokens
         .iter()
         .find(|t| t.start < offset && offset < t.end)
         .map_or(loc, |t| t.loc)
@@ -224,9 +228,8 @@ fn token_start(text: &str, loc: Location) -> Location {
 /// Right after the last token before `loc`, unless `loc` is inside a
 /// token: where a missing `,` belongs even when the next item is on the
 /// next line.
-fn after_previous_token(text: &str, loc: Location) -> Location {
+fn after_previous_token(text: &str, tokens: &[Token], loc: Location) -> Location {
     let offset = loc.to_offset(text);
-    let tokens = tokenize(text);
     if tokens.iter().any(|t| t.start < offset && offset < t.end) {
         return loc;
     }
@@ -282,10 +285,9 @@ fn identifier_location(text: &str, start: Location, end: Location, name: &str) -
 
 /// For an error reported at a closing bracket (`end`, else `start`), the
 /// start of the value that bracket closes; else `start`.
-fn start_of_closed(text: &str, start: Location, end: Location) -> Location {
-    let tokens = tokenize(text);
-    start_of_closed_value(&tokens, end.to_offset(text))
-        .or_else(|| start_of_closed_value(&tokens, start.to_offset(text)))
+fn start_of_closed(text: &str, tokens: &[Token], start: Location, end: Location) -> Location {
+    start_of_closed_value(tokens, end.to_offset(text))
+        .or_else(|| start_of_closed_value(tokens, start.to_offset(text)))
         .unwrap_or(start)
 }
 
