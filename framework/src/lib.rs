@@ -19,6 +19,7 @@ pub mod detector;
 pub mod effort;
 pub mod event_kind;
 pub mod events;
+pub mod fault;
 pub mod form;
 pub mod harness;
 pub mod linalg;
@@ -47,7 +48,7 @@ pub use command::{
 pub use effort::{Effort, MAX_TASK_ROWS};
 pub use events::{
     After, AfterForm, Detector, DoneForm, EventKind, EventSet, FailedForm, ForceAbove,
-    ForceAboveForm, ForceSource, ForceSourceForm, NodeDone, NodeFailed,
+    ForceAboveForm, ForceSource, ForceSourceForm, NodeDone, NodeFailed, Stale, StaleForm,
 };
 pub use harness::{Harness, Step, run_detector};
 pub use metrics::{Metrics, PhaseEntry};

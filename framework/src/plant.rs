@@ -209,4 +209,17 @@ pub trait Plant: Send {
 
     /// Current simulated time.
     fn time_ns(&self) -> Nanos;
+
+    /// Whether the plant simulates the manipulated object's dynamics, so that a force
+    /// set by [`Plant::set_disturbance`] moves it (a `Disturbance` fault needs one).
+    fn accepts_disturbance(&self) -> bool {
+        false
+    }
+
+    /// Sets a constant external force on the object's centre of mass, base frame, N,
+    /// applied from now on until it is set again (zero removes it). Plants that do not
+    /// [accept one](Plant::accepts_disturbance) ignore it.
+    fn set_disturbance(&mut self, force_in_base_n: Vector3<f64>) {
+        let _ = force_in_base_n;
+    }
 }

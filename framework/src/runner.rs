@@ -5,7 +5,8 @@ use crate::command::{AxisVector, Command, ControlMode, ModeKind, ModeSet};
 use crate::effort::Effort;
 use crate::node::{Node, Status, TickContext, TickLog};
 use crate::percepts::Percepts;
-use crate::plant::Plant;
+use crate::percepts::trust::withhold_untrusted;
+use crate::plant::{Plant, SensorSpec};
 use crate::safety::{SafetyLimits, SafetyMonitor, SafetyStop};
 use crate::time::Nanos;
 use crate::trace::{Trace, TraceRow};
@@ -77,7 +78,12 @@ impl std::fmt::Display for Outcome {
 pub struct Runner<'a> {
     plant: &'a mut dyn Plant,
     root: &'a mut dyn Node,
+    /// What the plant delivered (what the trace records and the safety layer checks).
     percepts: Percepts,
+    /// What the task sees: `percepts` without the channels that are not finite or have
+    /// stopped updating ([`crate::percepts::trust`]).
+    task_percepts: Percepts,
+    sensors: Vec<SensorSpec>,
     effort: Effort,
     log: TickLog,
     now_ns: Nanos,
@@ -115,19 +121,24 @@ impl<'a> Runner<'a> {
         let mut trace = Trace::with_capacity(root.phase_names(), ticks);
         trace.stored_names = root.stored().into_iter().map(|(name, _)| name).collect();
         trace.up_in_base = spec.up_in_base;
+        let sensors = spec.sensors.clone();
         let mut percepts = Percepts::default();
         plant.sense(&mut percepts);
+        let mut task_percepts = percepts;
+        withhold_untrusted(&mut task_percepts, &sensors, period_ns);
         let log = TickLog::default();
         root.start(&TickContext {
             now_ns: 0,
             period_ns,
-            percepts: &percepts,
+            percepts: &task_percepts,
             log: &log,
         });
         Runner {
             plant,
             root,
             percepts,
+            task_percepts,
+            sensors,
             effort: Effort::new(),
             log,
             now_ns: 0,
@@ -157,10 +168,12 @@ impl<'a> Runner<'a> {
         if let Some(stop) = self.safety.check(&self.percepts) {
             return Some(self.safety_stop(stop));
         }
+        self.task_percepts = self.percepts;
+        withhold_untrusted(&mut self.task_percepts, &self.sensors, self.period_ns);
         let ctx = TickContext {
             now_ns: self.now_ns,
             period_ns: self.period_ns,
-            percepts: &self.percepts,
+            percepts: &self.task_percepts,
             log: &self.log,
         };
         let status = self.root.tick(&ctx, &mut self.effort);
@@ -215,7 +228,7 @@ impl<'a> Runner<'a> {
         let ctx = TickContext {
             now_ns: self.now_ns,
             period_ns: self.period_ns,
-            percepts: &self.percepts,
+            percepts: &self.task_percepts,
             log: &self.log,
         };
         self.root.halt(&ctx);

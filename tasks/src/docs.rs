@@ -276,6 +276,24 @@ pub fn contact_signals() -> Vec<ItemDoc> {
     detect::SignalChoice::docs()
 }
 
+/// Every sensor kind, with the components a fault perturbs.
+pub fn sensors() -> Vec<ItemDoc> {
+    use deft_framework::SensorKind::*;
+    [
+        (ToolPose, "The tool frame's pose and the jaw opening; components: x, y, z of the tool origin and the opening, m."),
+        (WristForce, "The wrist force/torque sensor; components: the force's x, y, z, N."),
+        (FingerForce, "Each finger's normal force; components: the force, N."),
+        (TactileArray, "Each finger's 8×8 tactile array; components: each taxel's pressure, Pa."),
+        (FingertipForceTorque, "Each fingertip's force/torque sensor; components: fx and fy, N."),
+        (StressRate, "Each finger's four stress-rate strips; components: each strip's output, V."),
+        (Accelerometer, "Each finger's skin accelerometer; components: the acceleration, m/s²."),
+        (StereoCamera, "Calibrated stereo cameras (no plant has them yet)."),
+    ]
+    .into_iter()
+    .map(|(kind, doc)| ItemDoc::positional(kind.name(), kind.name(), doc))
+    .collect()
+}
+
 /// The file formats themselves.
 pub fn files() -> Vec<ItemDoc> {
     vec![
@@ -402,6 +420,16 @@ pub fn sections() -> Vec<Section> {
             title: "Objects and fixtures",
             intro: "The integrator plant's `object:`; the finger rig's `fixture:` and its motion programs; the planar hand's `object:`, `start:`, `table:`, `slot:`, `probe:` and `human:`.",
             items: PlantChoice::parts(),
+        },
+        Section {
+            title: "Faults",
+            intro: "A scenario's `faults: [...]`: sensor faults act on what the task senses (the trace keeps what the plant delivered), actuator faults on the command, a disturbance on the object; all deterministic from the seed. `deft faults` runs a scenario under each.",
+            items: deft_framework::fault::FaultSpec::docs(),
+        },
+        Section {
+            title: "Sensors",
+            intro: "What a sensor fault's `sensor:` and `Stale`'s `sensor:` name, and the components a fault perturbs, in their units.",
+            items: sensors(),
         },
         Section {
             title: "Expectations",

@@ -15,6 +15,7 @@ pub mod cli;
 pub mod diagram;
 pub mod docs;
 pub mod evaluate;
+pub mod fault_sweep;
 pub mod format;
 pub mod fuzz;
 pub mod load;

@@ -51,6 +51,7 @@ event_vocabulary! {
         forms {
             After(fw::AfterForm),
             ForceAbove(fw::ForceAboveForm),
+            Stale(fw::StaleForm),
             Contact(detect::ContactForm),
             BreakContact(detect::BreakContactForm),
             Slip(detect::SlipForm),

@@ -3,6 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
+use deft_framework::fault::{Fault, FaultSpec, FaultyPlant};
 use deft_framework::form::Seg;
 use deft_framework::{Node, Plant};
 
@@ -26,6 +27,16 @@ pub struct LoadedScenario {
     pub warnings: Vec<Diagnostic>,
 }
 
+impl LoadedScenario {
+    /// The scenario with `faults` injected into its plant, after those its file lists.
+    pub fn with_faults(self, faults: Vec<Fault>) -> LoadedScenario {
+        LoadedScenario {
+            plant: Box::new(FaultyPlant::new(self.plant, faults)),
+            ..self
+        }
+    }
+}
+
 /// Loads a scenario file and everything it refers to.
 pub fn load_scenario(path: &Path) -> Result<LoadedScenario, Diagnostics> {
     let parsed: Parsed<ScenarioSpec> = load(path)?;
@@ -37,6 +48,7 @@ pub fn load_scenario(path: &Path) -> Result<LoadedScenario, Diagnostics> {
             None
         }
     });
+    let plant = plant.map(|plant| with_faults(plant, &parsed.spec, &mut c));
     check_plot_names(&parsed.spec, &mut c);
     let mut errors = std::mem::take(&mut c.errors);
     let mut warnings = Vec::new();
@@ -89,6 +101,26 @@ pub fn load_scenario(path: &Path) -> Result<LoadedScenario, Diagnostics> {
         }),
         _ => Err(Diagnostics(errors)),
     }
+}
+
+/// `plant` with the scenario's faults injected ([`FaultyPlant`]), each checked against
+/// it: a fault on a sensor the plant lacks, an axis it does not actuate, or a
+/// disturbance it cannot take is a located error at the fault.
+fn with_faults(plant: Box<dyn Plant>, spec: &ScenarioSpec, c: &mut Checker) -> Box<dyn Plant> {
+    if spec.faults.is_empty() {
+        return plant;
+    }
+    let faults: Vec<Fault> = spec.faults.iter().map(FaultSpec::fault).collect();
+    for (i, fault) in faults.iter().enumerate() {
+        if let Err(problem) = fault.check(plant.as_ref()) {
+            c.push(Seg::Field("faults"));
+            c.push(Seg::Index(i));
+            c.error(problem, None);
+            c.pop();
+            c.pop();
+        }
+    }
+    Box::new(FaultyPlant::new(plant, faults))
 }
 
 /// Every thesis row's `plot:` names one of the scenario's plots, of the row's figure.

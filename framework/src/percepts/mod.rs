@@ -8,8 +8,10 @@ use serde::Serialize;
 use crate::sample::Stamped;
 use crate::time::Nanos;
 
+pub mod channel;
 mod column;
 mod sensor_kind;
+pub mod trust;
 
 pub use column::Column;
 pub use sensor_kind::{SensorKind, SensorSet};

@@ -52,6 +52,8 @@ impl SensorKind {
     }
 }
 
+crate::form_value!(SensorKind => "ToolPose | WristForce | FingerForce | TactileArray | FingertipForceTorque | StressRate | Accelerometer | StereoCamera");
+
 /// A set of sensor kinds.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct SensorSet(u16);

@@ -90,11 +90,16 @@ impl std::fmt::Display for SafetyStop {
         if let Limit::ContactForce(finger) = self.limit {
             write!(f, " (finger {finger})")?;
         }
-        write!(
-            f,
-            " {:.4} {unit} crossed the limit {} {unit}",
-            self.value, self.max
-        )
+        if self.value.is_nan() {
+            // The monitor stops on a value it cannot read (see `SafetyMonitor::check`).
+            write!(f, " unreadable (NaN), limit {} {unit}", self.max)
+        } else {
+            write!(
+                f,
+                " {:.4} {unit} crossed the limit {} {unit}",
+                self.value, self.max
+            )
+        }
     }
 }
 

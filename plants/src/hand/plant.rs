@@ -236,6 +236,19 @@ impl Plant for PlanarHand {
         self.sensors.sense(percepts);
     }
 
+    fn accepts_disturbance(&self) -> bool {
+        true
+    }
+
+    /// The force's components in the hand's plane (base x and y); z is out of it.
+    fn set_disturbance(&mut self, force_in_base_n: Vector3<f64>) {
+        let in_plane = force_in_base_n.xy();
+        // A non-finite force is checked out at load; guard the physics anyway.
+        if in_plane.iter().all(|f| f.is_finite()) {
+            self.world.set_disturbance(in_plane);
+        }
+    }
+
     fn ground_truth(&self) -> GroundTruth {
         let pose = self.world.object_pose();
         let centre = pose.translation.vector;

@@ -34,6 +34,11 @@ pub struct IntegratorConfig {
     pub max_angular_speed_rad_s: f64,
     /// Limit on the jaw opening rate, m/s (> 0). Default 0.05.
     pub max_grip_speed_m_s: f64,
+    /// Force of the jaw drive, N (> 0): while either pad presses the object this hard,
+    /// the jaws do not close further (the drive stalls; opening is always possible).
+    /// Default 15, below the safety layer's 20 N contact limit, as a gripper is rated
+    /// below what its mounting may see.
+    pub max_grip_force_n: f64,
     /// Size of each finger pad, m: extent along tool x, thickness along tool y (outward
     /// from the inner face) and length along tool z. Default (0.02, 0.01, 0.02).
     pub pad_size_m: Vector3<f64>,
@@ -68,6 +73,7 @@ impl Default for IntegratorConfig {
             max_linear_speed_m_s: 0.25,
             max_angular_speed_rad_s: 1.0,
             max_grip_speed_m_s: 0.05,
+            max_grip_force_n: 15.0,
             pad_size_m: Vector3::new(0.02, 0.01, 0.02),
             contact_stiffness_n_per_m: 5000.0,
             contact_damping_n_s_per_m: 0.0,

@@ -42,6 +42,9 @@ deft_framework::form! {
         /// Limit on the jaw opening rate, m/s.
         #[check(positive)]
         max_grip_speed: f64 = 0.05,
+        /// The jaw drive's force: the jaws stop closing while a pad presses this hard, N.
+        #[check(positive)]
+        max_grip_force: f64 = 15.0,
         /// Penalty stiffness of pad–box contact, N/m.
         #[check(positive)]
         contact_stiffness: f64 = 5000.0,
@@ -162,6 +165,7 @@ impl IntegratorForm {
             max_linear_speed_m_s: self.max_speed,
             max_angular_speed_rad_s: self.max_angular_speed,
             max_grip_speed_m_s: self.max_grip_speed,
+            max_grip_force_n: self.max_grip_force,
             contact_stiffness_n_per_m: self.contact_stiffness,
             object,
             ..d

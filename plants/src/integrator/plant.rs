@@ -35,9 +35,10 @@ pub struct IntegratorPlant {
     sensors: Sensors,
 }
 
-/// The integrator's safety defaults. Its jaws are kinematic with a penalty contact and
-/// no drive rating, so the force limits are set at 20 N, about nine times the 2.2 N grasp
-/// of §4.3 and far below what crushes the shipped objects. The tool cannot outrun its
+/// The integrator's safety defaults. Its jaws are kinematic with a penalty contact and a
+/// drive that stalls at `max_grip_force` (15 N by default); the force limits are set at
+/// 20 N, about nine times the 2.2 N grasp of §4.3 and far below what crushes the shipped
+/// objects, so that only a drive rated above them (or a world pushing back) reaches one. The tool cannot outrun its
 /// own speed limit, so a sensed speed 1.5 times that means the pose sensor or the world
 /// is wrong. No acceleration limit: a pure integrator (§4.2.1) steps its velocity with
 /// every command, so its acceleration is unbounded by design. No wrist sensor.
@@ -141,7 +142,13 @@ impl IntegratorPlant {
     /// One physics step of `dt_ns` under `velocity`.
     fn step(&mut self, velocity: &AxisVector, dt_ns: Nanos) {
         let dt_s = dt_ns as f64 * 1e-9;
-        self.tool.step(velocity, dt_s, &self.config);
+        let mut velocity = *velocity;
+        let grip = deft_framework::Axis::Grip.index();
+        let stalled = (self.contact_force_n.iter()).any(|&f| f >= self.config.max_grip_force_n);
+        if stalled && velocity[grip] < 0.0 {
+            velocity[grip] = 0.0;
+        }
+        self.tool.step(&velocity, dt_s, &self.config);
         self.time_ns += dt_ns;
         if let Some(object) = self.object.as_mut() {
             object.follow_tool(&self.tool.tool_pose_in_base);

@@ -89,6 +89,7 @@ impl IntegratorConfig {
         positive("max_linear_speed_m_s", self.max_linear_speed_m_s)?;
         positive("max_angular_speed_rad_s", self.max_angular_speed_rad_s)?;
         positive("max_grip_speed_m_s", self.max_grip_speed_m_s)?;
+        positive("max_grip_force_n", self.max_grip_force_n)?;
         positive_size("pad_size_m", &self.pad_size_m)?;
         positive("contact_stiffness_n_per_m", self.contact_stiffness_n_per_m)?;
         non_negative("contact_damping_n_s_per_m", self.contact_damping_n_s_per_m)?;

@@ -5,6 +5,7 @@ mod output;
 mod analyze;
 mod batch;
 mod check;
+mod faults;
 mod list;
 mod node_test;
 mod report;
@@ -81,6 +82,22 @@ enum Command {
     },
     /// Print every node, event, plant and expectation with its fields.
     List,
+    /// Run each scenario under every fault class (sensor dropout, stuck, spikes,
+    /// noise, latency, NaN samples, dead and saturated axes, gripper stall, a
+    /// disturbance) at three strengths and each seed, and print how many runs
+    /// succeeded, failed safely, or were unsafe (a true limit crossed, a non-finite
+    /// command, a panic).
+    Faults {
+        /// Scenario files or folders (searched for `*.scenario.ron`).
+        #[arg(required = true)]
+        paths: Vec<PathBuf>,
+        /// The seeds of each class and strength (`1..3`, inclusive).
+        #[arg(long, value_name = "A..B", default_value = "1..3")]
+        seeds: SeedRange,
+        /// Print every run as JSON instead of the table.
+        #[arg(long)]
+        json: bool,
+    },
     /// Run the shipped scenarios that reproduce thesis results; one row per quantity.
     Reproduce {
         /// Only rows whose figure or scenario contains this text.
@@ -155,6 +172,7 @@ pub fn main() -> ExitCode {
         Command::Check { file, plant } => check::check(&file, plant.as_deref()),
         Command::Test { paths } => test::test(&paths),
         Command::List => list::list(),
+        Command::Faults { paths, seeds, json } => faults::faults(&paths, seeds, json),
         Command::Reproduce {
             filter,
             json,

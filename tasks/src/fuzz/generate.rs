@@ -82,6 +82,7 @@ impl Catalogue {
         categories.insert("object", PlantChoice::parts());
         categories.insert("channel", crate::spec::ChannelSpec::docs());
         categories.insert("node expectation", crate::spec::NodeExpectation::docs());
+        categories.insert("fault", deft_framework::fault::FaultSpec::docs());
         let leaf_nodes = nodes
             .iter()
             .filter(|i| !mentions_node(i))

@@ -1,6 +1,9 @@
 //! The scenario file format.
 
 use deft_framework::LimitsForm;
+use deft_framework::fault::FaultSpec;
+
+use crate::fault_sweep::FaultClass;
 use deft_framework::form::check::{non_empty, positive};
 use deft_framework::form::{FormError, FormValue};
 use serde::Deserialize;
@@ -30,6 +33,15 @@ deft_framework::form! {
         /// The safety layer's limits (`Limits(contact_force: 2.0, ...)`); a limit left
         /// out is the plant's default. Crossing one stops the run as failed.
         limits: LimitsForm = LimitsForm::default(),
+        /// Faults injected into the run (`[Dropout(sensor: FingerForce, from: 1.0,
+        /// duration: 0.5), Disturbance(force: (0.0, 0.5, 0.0), from: 2.0)]`), in order,
+        /// deterministic from the seed; see Faults.
+        faults: Vec<FaultSpec> = Vec::new(),
+        /// The fault classes this scenario's task is known not to survive at every
+        /// strength (`[Dropout, GripperStall]`): under them `deft faults` accepts a run
+        /// that fails safely, and it reports a failure under a class not listed as
+        /// unexpected.
+        fails_under: Vec<FaultClass> = Vec::new(),
         /// What the run must show, checked by `deft test`.
         expect: Vec<Expectation> = Vec::new(),
         /// Thesis results this run reproduces, reported by `deft reproduce`.

@@ -41,6 +41,8 @@ pub struct World {
     vertices_in_base_m: Vec<Vector2<f64>>,
     part_aabbs: Vec<Aabb>,
     slot_force_n: Vector2<f64>,
+    /// An external force on the object's centre of mass (a disturbance fault), N.
+    disturbance_n: Vector2<f64>,
 }
 
 impl Clone for World {
@@ -69,6 +71,7 @@ impl Clone for World {
             vertices_in_base_m: self.vertices_in_base_m.clone(),
             part_aabbs: self.part_aabbs.clone(),
             slot_force_n: self.slot_force_n,
+            disturbance_n: self.disturbance_n,
         }
     }
 }
@@ -99,6 +102,7 @@ impl World {
             vertices_in_base_m: vec![Vector2::zeros(); n_vertices],
             part_aabbs: vec![Aabb::empty(); n_parts],
             slot_force_n: Vector2::zeros(),
+            disturbance_n: Vector2::zeros(),
             model,
         };
         world.reset(0);
@@ -119,6 +123,7 @@ impl World {
         self.step_index = 1;
         self.settled = true;
         self.slot_force_n = Vector2::zeros();
+        self.disturbance_n = Vector2::zeros();
         for m in &mut self.memory {
             *m = ContactMemory::default();
         }
@@ -203,6 +208,7 @@ impl World {
 
         let mut load = LinearLoad::default();
         load.add_force(&(self.config.gravity_in_base_m_s2() * self.model.mass_kg));
+        load.add_force(&self.disturbance_n);
         let origin_r = pose.translation.vector - com;
         if let Some(h) = &self.human {
             h.add_load(time_s, &pose, &origin_r, dt_s, &mut load);
@@ -424,6 +430,12 @@ impl World {
                 self.surface_points_m.push(on_object);
             }
         }
+    }
+
+    /// Sets a constant external force on the object's centre of mass, base plane, N,
+    /// from the next step on (zero removes it; `reset` does too).
+    pub fn set_disturbance(&mut self, force_n: Vector2<f64>) {
+        self.disturbance_n = force_n;
     }
 
     /// The object frame in base (truth).
