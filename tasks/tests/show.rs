@@ -379,6 +379,7 @@ fn show_prints_a_text_tree() {
     assert!(out.stdout.ends_with(
         "      on Done -> Succeed
     guard ForceAbove(limit: 8) -> Fail
+    guard Stale(sensor: FingerForce, max_age: 0.05) -> Fail
     guard After(seconds: 30) -> Fail
 "
     ));

@@ -121,7 +121,8 @@ impl Plant for FaultyPlant {
 
     fn sense(&mut self, percepts: &mut Percepts) {
         self.inner.sense(percepts);
-        let now_ns = percepts.time_ns;
+        // The plant's clock: the loop stamps `percepts.time_ns` only after sensing.
+        let now_ns = self.inner.time_ns();
         if !self.history.is_empty() {
             self.history[self.head] = *percepts;
             self.head = (self.head + 1) % self.history.len();

@@ -9,9 +9,9 @@ use super::{Percepts, SensorSet};
 use crate::plant::SensorSpec;
 use crate::time::Nanos;
 
-/// Sample periods past its latency after which a sample is too old:
-/// a channel delivers a sample every period, so four missed in a row is a sensor that
-/// has stopped, not one that is slow.
+/// How many sample periods beyond its latency a sample may age before it is too old: a
+/// channel delivers one every period, so four missed in a row is a sensor that has
+/// stopped, not one that is slow.
 pub const MISSED_SAMPLES: u64 = 4;
 
 /// The oldest a sample of `sensor` may be, ns, for a loop ticking every

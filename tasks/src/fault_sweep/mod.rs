@@ -157,7 +157,12 @@ fn reaction_ns(spec: &deft_framework::PlantSpec) -> Nanos {
 
 /// Runs `scenario` (loaded fresh) with `fault` added at `seed`, and judges it against
 /// the outcome `baseline` of the run without the fault.
-fn faulted_run(scenario: LoadedScenario, fault: Fault, seed: u64, baseline: Outcome) -> Verdict {
+pub fn run_with_fault(
+    scenario: LoadedScenario,
+    fault: Fault,
+    seed: u64,
+    baseline: Outcome,
+) -> Verdict {
     let limits = scenario.spec.limits.over(scenario.plant.spec().safety);
     let reaction_ns = reaction_ns(scenario.plant.spec());
     let mut scenario = scenario.with_faults(vec![fault]);
@@ -262,7 +267,7 @@ fn trial(job: Job) -> Option<Trial> {
         scenario.spec.name.clone(),
         scenario.plant.spec().name.to_owned(),
     );
-    let verdict = faulted_run(scenario, fault, job.seed, job.baseline);
+    let verdict = run_with_fault(scenario, fault, job.seed, job.baseline);
     Some(Trial {
         path: job.path,
         scenario: name,

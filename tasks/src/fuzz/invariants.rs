@@ -4,7 +4,8 @@
 //!   a task also against every plant with its defaults), never panics, takes under
 //!   [`Limits::load`], and allocates at most [`MemoryProbe::limit`] bytes at its peak
 //!   when the test binary supplies a probe (a counting global allocator);
-//! * every accepted scenario runs for at most [`Limits::ticks`] control ticks on its
+//! * every accepted scenario runs for at most [`Limits::ticks`] control ticks (and at
+//!   most [`MAX_PHYSICS_STEPS`] physics steps, for a plant ticked once a minute) on its
 //!   plant, judged as `deft test` judges it, without a panic and without the runner
 //!   stopping it for a non-finite command (`FailReason::NonFiniteCommand`), within
 //!   [`Limits::run`]; every accepted node test runs without a panic.
@@ -263,6 +264,11 @@ impl Harness {
     }
 }
 
+/// Most physics steps an accepted scenario is run for: a few hundred ticks of a plant
+/// whose control period is many seconds (`control_rate_hz: 0.05`, found by the fuzzer)
+/// would be millions of steps, a test of patience rather than of the code.
+pub const MAX_PHYSICS_STEPS: u64 = 200_000;
+
 /// What a load accepted, ready to run.
 enum Loaded {
     Scenario(Box<crate::scenario::LoadedScenario>),
@@ -280,13 +286,17 @@ struct Accepted {
 }
 
 impl Accepted {
-    /// Runs it (a scenario for at most `ticks` control ticks); `None` for a file that
+    /// Runs it (a scenario for at most `ticks` control ticks and [`MAX_PHYSICS_STEPS`]
+    /// physics steps); `None` for a file that
     /// does not run.
     fn run(self, ticks: u64) -> Option<Outcome> {
         match self.loaded {
             Loaded::Scenario(mut s) => {
                 let period_s = s.plant.spec().control_period_ns as f64 * 1e-9;
-                s.spec.duration = s.spec.duration.min(ticks as f64 * period_s);
+                let step_s = s.plant.spec().physics_step_ns as f64 * 1e-9;
+                s.spec.duration = (s.spec.duration)
+                    .min(ticks as f64 * period_s)
+                    .min(MAX_PHYSICS_STEPS as f64 * step_s);
                 Some(crate::evaluate::run(&mut s, None).outcome)
             }
             Loaded::NodeTest(mut t) => {
