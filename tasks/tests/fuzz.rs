@@ -255,6 +255,24 @@ fn regression_a_nanosecond_physics_step_is_a_located_error_not_a_hang() {
     }
 }
 
+/// Found by the fuzzer (a generated scenario, case 17210 of the CI run): an integrator
+/// ticked at 0.05 Hz with a huge duration. Its few hundred ticks were six million physics
+/// steps, 13.6 s in the test profile; the harness now caps a run at
+/// `MAX_PHYSICS_STEPS`, and the case passes every invariant.
+#[test]
+fn regression_a_plant_ticked_every_20_s_runs_in_bounded_time() {
+    let text = r#"Scenario(name: "grasp", plant: Integrator(tool_position: (0.001, 0.01, 3.0), tool_yaw_deg: 1.0, opening: 0.5, max_opening: 0.5, max_grip_speed: 0.01, contact_stiffness: 2.0, control_rate_hz: 0.05, finger_force_resolution: 340282366920938463463374607431768211456), task: Task(name: "grasp", root: StayOnLine(point: (0.001, 45.0, 100.0), direction: (10.0, 1.0, 3.0))), duration: 18446744073709551616, fails_under: [Disturbance, Noise], expect: [])"#;
+    let case = Case {
+        kind: fuzz::Kind::Scenario,
+        dir: String::new(),
+        bytes: text.as_bytes().to_vec(),
+        origin: "regression".into(),
+    };
+    let verdict = harness("slow-plant").check(&case).expect("scratch write");
+    assert!(verdict.accepted && verdict.ran, "{verdict:?}");
+    assert!(verdict.findings.is_empty(), "{:?}", verdict.findings);
+}
+
 /// The harness catches a panic inside a case and reports its message, rather than
 /// dying or passing it (the detector the invariants rest on can fail).
 #[test]

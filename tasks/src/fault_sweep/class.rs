@@ -1,176 +1,117 @@
-//! The fault classes `deft faults` sweeps, and the fault each injects at each strength.
+//! The fault `deft faults` injects for each class at each strength.
 
 use deft_framework::fault::{Fault, FaultAction, Window};
 use deft_framework::time::seconds_to_nanos;
 use deft_framework::{Axis, Plant, SensorKind};
 use nalgebra::Vector3;
-use serde::{Deserialize, Serialize};
 
-/// A class of fault, as `deft faults` sweeps it and `fails_under:` names it.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-#[serde(rename = "fault class")]
-pub enum FaultClass {
-    /// A sensor stops updating (`Dropout`).
-    Dropout,
-    /// A sensor's value freezes (`Stuck`).
-    Stuck,
-    /// Spikes on a sensor (`Spikes`).
-    Spikes,
-    /// Extra noise on a sensor (`Noise`).
-    Noise,
-    /// Extra latency on a sensor (`Latency`).
-    Latency,
-    /// NaN samples from a sensor (`NanSamples`).
-    NanSamples,
-    /// A command axis carries out nothing (`DeadAxis`).
-    DeadAxis,
-    /// A command axis is clamped (`SaturatedAxis`).
-    SaturatedAxis,
-    /// The gripper stalls (`GripperStall`).
-    GripperStall,
-    /// A force pushes the object (`Disturbance`).
-    Disturbance,
-}
-
-deft_framework::form_value!(FaultClass => "Dropout | Stuck | Spikes | Noise | Latency | NanSamples | DeadAxis | SaturatedAxis | GripperStall | Disturbance");
+pub use crate::spec::FaultClass;
 
 /// How strongly a class is injected: 1 (mild), 2, 3 (severe).
 pub const STRENGTHS: [u8; 3] = [1, 2, 3];
 
-impl FaultClass {
-    /// Every class, in the order tables list them.
-    pub const ALL: [FaultClass; 10] = [
-        FaultClass::Dropout,
-        FaultClass::Stuck,
-        FaultClass::Spikes,
-        FaultClass::Noise,
-        FaultClass::Latency,
-        FaultClass::NanSamples,
-        FaultClass::DeadAxis,
-        FaultClass::SaturatedAxis,
-        FaultClass::GripperStall,
-        FaultClass::Disturbance,
-    ];
-
-    /// The name files and tables use.
-    pub fn name(self) -> &'static str {
-        match self {
-            FaultClass::Dropout => "Dropout",
-            FaultClass::Stuck => "Stuck",
-            FaultClass::Spikes => "Spikes",
-            FaultClass::Noise => "Noise",
-            FaultClass::Latency => "Latency",
-            FaultClass::NanSamples => "NanSamples",
-            FaultClass::DeadAxis => "DeadAxis",
-            FaultClass::SaturatedAxis => "SaturatedAxis",
-            FaultClass::GripperStall => "GripperStall",
-            FaultClass::Disturbance => "Disturbance",
+/// The fault of `class` at `strength` (1–3) for trial `trial` (0, 1, 2, …) of a run of
+/// `duration_s` on `plant`, or `None` when the plant cannot take the class (no sensors,
+/// no grip axis, no object dynamics).
+///
+/// * Which sensor or axis: the plant's sensors (axes) in turn, by trial, so that three
+///   trials of a two-sensor plant cover both.
+/// * Timed faults (dropout, stuck, NaN, dead axis, stall, disturbance) start a third of
+///   the way into the run, when most tasks are past their approach, and last 2 %, 10 %
+///   or the rest of the run.
+/// * Steady faults (spikes, noise, latency, saturation) act from the start, with sizes
+///   1, 3 and 10 times a base per sensor kind ([`base_size`]).
+pub fn fault(
+    class: FaultClass,
+    strength: u8,
+    trial: usize,
+    duration_s: f64,
+    plant: &dyn Plant,
+) -> Option<Fault> {
+    let spec = plant.spec();
+    let sensors: Vec<SensorKind> = spec.sensors.iter().map(|s| s.kind).collect();
+    let axes: Vec<Axis> = Axis::ALL
+        .into_iter()
+        .filter(|a| spec.actuated.contains(*a))
+        .collect();
+    let sensor = (!sensors.is_empty()).then(|| sensors[trial % sensors.len()]);
+    let axis = (!axes.is_empty()).then(|| axes[trial % axes.len()]);
+    let level = usize::from(strength.clamp(1, 3)) - 1;
+    let factor = [1.0, 3.0, 10.0][level];
+    let start_s = duration_s / 3.0;
+    let timed = Window {
+        from_ns: seconds_to_nanos(start_s).unwrap_or(0),
+        until_ns: match level {
+            0 => seconds_to_nanos(start_s + 0.02 * duration_s).unwrap_or(u64::MAX),
+            1 => seconds_to_nanos(start_s + 0.10 * duration_s).unwrap_or(u64::MAX),
+            _ => u64::MAX,
+        },
+    };
+    let steady = Window::ALWAYS;
+    let (window, action) = match class {
+        FaultClass::Dropout => (timed, FaultAction::Dropout(sensor?)),
+        FaultClass::Stuck => (timed, FaultAction::Stuck(sensor?)),
+        FaultClass::Spikes => {
+            let sensor = sensor?;
+            let size = factor * base_size(sensor).spike;
+            (
+                steady,
+                FaultAction::Spikes {
+                    sensor,
+                    size,
+                    probability: 0.02,
+                },
+            )
         }
-    }
-
-    /// The fault of this class at `strength` (1–3) for trial `trial` (0, 1, 2, …) of a
-    /// run of `duration_s` on `plant`, or `None` when the plant cannot take the class
-    /// (no sensors, no grip axis, no object dynamics).
-    ///
-    /// * Which sensor or axis: the plant's sensors (axes) in turn, by trial, so that
-    ///   three trials of a two-sensor plant cover both.
-    /// * Timed faults (dropout, stuck, NaN, dead axis, stall, disturbance) start a third
-    ///   of the way into the run, when most tasks are past their approach, and last 2 %,
-    ///   10 % or the rest of the run.
-    /// * Steady faults (spikes, noise, latency, saturation) act from the start, with
-    ///   sizes 1, 3 and 10 times a base per sensor kind ([`base_size`]).
-    pub fn fault(
-        self,
-        strength: u8,
-        trial: usize,
-        duration_s: f64,
-        plant: &dyn Plant,
-    ) -> Option<Fault> {
-        let spec = plant.spec();
-        let sensors: Vec<SensorKind> = spec.sensors.iter().map(|s| s.kind).collect();
-        let axes: Vec<Axis> = Axis::ALL
-            .into_iter()
-            .filter(|a| spec.actuated.contains(*a))
-            .collect();
-        let sensor = (!sensors.is_empty()).then(|| sensors[trial % sensors.len()]);
-        let axis = (!axes.is_empty()).then(|| axes[trial % axes.len()]);
-        let level = usize::from(strength.clamp(1, 3)) - 1;
-        let factor = [1.0, 3.0, 10.0][level];
-        let start_s = duration_s / 3.0;
-        let timed = Window {
-            from_ns: seconds_to_nanos(start_s).unwrap_or(0),
-            until_ns: match level {
-                0 => seconds_to_nanos(start_s + 0.02 * duration_s).unwrap_or(u64::MAX),
-                1 => seconds_to_nanos(start_s + 0.10 * duration_s).unwrap_or(u64::MAX),
-                _ => u64::MAX,
-            },
-        };
-        let steady = Window::ALWAYS;
-        let (window, action) = match self {
-            FaultClass::Dropout => (timed, FaultAction::Dropout(sensor?)),
-            FaultClass::Stuck => (timed, FaultAction::Stuck(sensor?)),
-            FaultClass::Spikes => {
-                let sensor = sensor?;
-                let size = factor * base_size(sensor).spike;
-                (
-                    steady,
-                    FaultAction::Spikes {
-                        sensor,
-                        size,
-                        probability: 0.02,
-                    },
-                )
-            }
-            FaultClass::Noise => {
-                let sensor = sensor?;
-                let sd = factor * base_size(sensor).noise_sd;
-                (steady, FaultAction::Noise { sensor, sd })
-            }
-            FaultClass::Latency => {
-                let extra_ns = seconds_to_nanos(factor * 0.01).unwrap_or(0);
-                (
-                    steady,
-                    FaultAction::Latency {
-                        sensor: sensor?,
-                        extra_ns,
-                    },
-                )
-            }
-            FaultClass::NanSamples => {
-                let probability = [0.01, 0.1, 1.0][level];
-                (
-                    timed,
-                    FaultAction::NanSamples {
-                        sensor: sensor?,
-                        probability,
-                    },
-                )
-            }
-            FaultClass::DeadAxis => (timed, FaultAction::DeadAxis(axis?)),
-            FaultClass::SaturatedAxis => {
-                let axis = axis?;
-                // A fraction of what the plant is rated for (or of 0.1 m/s, rad/s where
-                // it rates no limit): a half, a tenth, a hundredth.
-                let rated = spec.max_command[axis.index()];
-                let rated = if rated.is_finite() { rated } else { 0.1 };
-                let limit = rated * [0.5, 0.1, 0.01][level];
-                (steady, FaultAction::SaturatedAxis { axis, limit })
-            }
-            FaultClass::GripperStall => {
-                spec.actuated.contains(Axis::Grip).then_some(())?;
-                (timed, FaultAction::DeadAxis(Axis::Grip))
-            }
-            FaultClass::Disturbance => {
-                plant.accepts_disturbance().then_some(())?;
-                // Along base y (in every plant's plane), alternating in sign by trial.
-                let sign = if trial.is_multiple_of(2) { 1.0 } else { -1.0 };
-                let force = Vector3::new(0.0, sign * 0.1 * factor, 0.0);
-                (timed, FaultAction::Disturbance(force))
-            }
-        };
-        let fault = Fault { window, action };
-        fault.check(plant).ok().map(|()| fault)
-    }
+        FaultClass::Noise => {
+            let sensor = sensor?;
+            let sd = factor * base_size(sensor).noise_sd;
+            (steady, FaultAction::Noise { sensor, sd })
+        }
+        FaultClass::Latency => {
+            let extra_ns = seconds_to_nanos(factor * 0.01).unwrap_or(0);
+            (
+                steady,
+                FaultAction::Latency {
+                    sensor: sensor?,
+                    extra_ns,
+                },
+            )
+        }
+        FaultClass::NanSamples => {
+            let probability = [0.01, 0.1, 1.0][level];
+            (
+                timed,
+                FaultAction::NanSamples {
+                    sensor: sensor?,
+                    probability,
+                },
+            )
+        }
+        FaultClass::DeadAxis => (timed, FaultAction::DeadAxis(axis?)),
+        FaultClass::SaturatedAxis => {
+            let axis = axis?;
+            // A fraction of what the plant is rated for (or of 0.1 m/s, rad/s where
+            // it rates no limit): a half, a tenth, a hundredth.
+            let rated = spec.max_command[axis.index()];
+            let rated = if rated.is_finite() { rated } else { 0.1 };
+            let limit = rated * [0.5, 0.1, 0.01][level];
+            (steady, FaultAction::SaturatedAxis { axis, limit })
+        }
+        FaultClass::GripperStall => {
+            spec.actuated.contains(Axis::Grip).then_some(())?;
+            (timed, FaultAction::DeadAxis(Axis::Grip))
+        }
+        FaultClass::Disturbance => {
+            plant.accepts_disturbance().then_some(())?;
+            // Along base y (in every plant's plane), alternating in sign by trial.
+            let sign = if trial.is_multiple_of(2) { 1.0 } else { -1.0 };
+            let force = Vector3::new(0.0, sign * 0.1 * factor, 0.0);
+            (timed, FaultAction::Disturbance(force))
+        }
+    };
+    let fault = Fault { window, action };
+    fault.check(plant).ok().map(|()| fault)
 }
 
 /// Base sizes of a sensor's spikes and added noise, in its components' unit (see

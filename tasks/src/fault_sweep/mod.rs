@@ -25,7 +25,7 @@ use deft_framework::time::Nanos;
 use deft_framework::{FailReason, Outcome, SafetyLimits};
 use serde::Serialize;
 
-pub use class::{FaultClass, STRENGTHS};
+pub use class::{FaultClass, STRENGTHS, fault};
 
 use crate::evaluate::{RunReport, run};
 use crate::fuzz::invariants::guarded;
@@ -222,14 +222,14 @@ pub fn sweep(
             for strength in STRENGTHS {
                 for (trial, (&seed, baseline)) in seeds.iter().zip(&baselines).enumerate() {
                     let Ok(baseline) = baseline else { continue };
-                    let applies = class
-                        .fault(
-                            strength,
-                            trial,
-                            scenario.spec.duration,
-                            scenario.plant.as_ref(),
-                        )
-                        .is_some();
+                    let applies = fault(
+                        class,
+                        strength,
+                        trial,
+                        scenario.spec.duration,
+                        scenario.plant.as_ref(),
+                    )
+                    .is_some();
                     if applies {
                         jobs.push(Job {
                             path: path.clone(),
@@ -256,7 +256,8 @@ pub fn sweep(
 /// Runs one job (`None` if its scenario no longer loads).
 fn trial(job: Job) -> Option<Trial> {
     let scenario = load_scenario(&job.path).ok()?;
-    let fault = job.class.fault(
+    let fault = fault(
+        job.class,
         job.strength,
         job.trial,
         scenario.spec.duration,

@@ -4,6 +4,7 @@
 //! their own crates and listed in [`crate::registry`].
 
 mod expect;
+mod fault_class;
 mod node_test;
 mod plot;
 mod scenario;
@@ -15,6 +16,7 @@ pub use expect::{
     PeakAfterSpec, ProbeLoopSpec, RestWindowSpec, SaturationSpec, SignalWindowSpec, SlipLeadSpec,
     StripPeakSpec, ThesisRowSpec,
 };
+pub use fault_class::FaultClass;
 pub use node_test::{
     ChannelSpec, CommandExpectation, CommandWithinExpectation, FingerForceChannel,
     FiresExpectation, ModeExpectation, NodeExpectation, NodeTestSpec, QuietExpectation, RampSpec,

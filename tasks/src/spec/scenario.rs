@@ -2,16 +2,14 @@
 
 use deft_framework::LimitsForm;
 use deft_framework::fault::FaultSpec;
-
-use crate::fault_sweep::FaultClass;
 use deft_framework::form::check::{non_empty, positive};
 use deft_framework::form::{FormError, FormValue};
 use serde::Deserialize;
 
-use super::PlantChoice;
 use super::expect::{Expectation, ThesisRowSpec};
 use super::plot::PlotSpec;
 use super::task::TaskSpec;
+use super::{FaultClass, PlantChoice};
 
 deft_framework::form! {
     /// A scenario: a task bound to a plant and its world, a seed, a duration, and what
