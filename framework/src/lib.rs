@@ -35,6 +35,7 @@ pub mod store;
 pub mod testing;
 pub mod time;
 pub mod trace;
+pub mod trace_sink;
 
 pub use axes::{Axis, AxisSet, N_AXES};
 pub use combinators::{
@@ -50,7 +51,7 @@ pub use events::{
     ForceAboveForm, ForceSource, ForceSourceForm, NodeDone, NodeFailed,
 };
 pub use harness::{Harness, Step, run_detector};
-pub use metrics::{Metrics, PhaseEntry};
+pub use metrics::{Metrics, MetricsMeter, PhaseEntry};
 pub use needs::Needs;
 pub use node::{Node, Status, TickContext, TickLog};
 pub use percepts::{
@@ -66,3 +67,4 @@ pub use safety::{Limit, LimitsForm, SafetyLimits, SafetyMonitor, SafetyStop};
 pub use sample::{SampleRate, SampledChannel, Stamped};
 pub use time::{Nanos, hertz_to_period, nanos_to_seconds, seconds_to_nanos};
 pub use trace::{Trace, TraceRow};
+pub use trace_sink::{NoSink, Tee, TraceSink};

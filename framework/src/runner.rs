@@ -9,6 +9,7 @@ use crate::plant::Plant;
 use crate::safety::{SafetyLimits, SafetyMonitor, SafetyStop};
 use crate::time::Nanos;
 use crate::trace::{Trace, TraceRow};
+use crate::trace_sink::TraceSink;
 
 /// How long to run and with which seed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -44,6 +45,9 @@ pub enum Outcome {
     Failed(FailReason),
     /// The duration ran out with the task still running.
     TimedOut,
+    /// The run was stopped from outside before it ended (a signal, a panic of the
+    /// plant): its trace and metrics cover the ticks up to then.
+    Interrupted,
 }
 
 impl std::fmt::Display for Outcome {
@@ -51,6 +55,7 @@ impl std::fmt::Display for Outcome {
         match self {
             Outcome::Succeeded => f.write_str("succeeded"),
             Outcome::TimedOut => f.write_str("timed out"),
+            Outcome::Interrupted => f.write_str("interrupted"),
             Outcome::Failed(FailReason::Task) => f.write_str("failed"),
             Outcome::Failed(FailReason::UnsupportedMode(m)) => {
                 write!(f, "failed: the plant does not support mode {}", m.name())
@@ -73,7 +78,8 @@ impl std::fmt::Display for Outcome {
 /// One run of a task on a plant, a control tick at a time.
 ///
 /// [`Runner::new`] does all the allocating (the trace buffer, the plant reset, the
-/// root's start); [`Runner::step`] then allocates nothing.
+/// root's start); [`Runner::step`] then allocates nothing (a [`TraceSink`] given to
+/// [`Runner::streaming`] may, as it writes its file).
 pub struct Runner<'a> {
     plant: &'a mut dyn Plant,
     root: &'a mut dyn Node,
@@ -88,6 +94,8 @@ pub struct Runner<'a> {
     modes: ModeSet,
     safety: SafetyMonitor,
     trace: Trace,
+    sink: Option<&'a mut dyn TraceSink>,
+    last_phase: Option<u16>,
     outcome: Option<Outcome>,
 }
 
@@ -106,15 +114,57 @@ impl<'a> Runner<'a> {
         config: RunConfig,
         limits: SafetyLimits,
     ) -> Self {
+        let period_ns = plant.spec().control_period_ns.max(1);
+        let ticks = config.duration_ns.div_ceil(period_ns) as usize + 1;
+        let trace = Trace::with_capacity(root.phase_names(), ticks);
+        Self::start(plant, root, config, limits, trace, None)
+    }
+
+    /// A run that keeps no rows: each row goes to `sink` the moment it is recorded
+    /// (a trace file, a [`crate::MetricsMeter`]), and the runner's memory does not grow
+    /// with the run's length. [`Runner::run`]'s trace then holds the names and the tick
+    /// count ([`Trace::ticks`]) but no rows.
+    pub fn streaming(
+        plant: &'a mut dyn Plant,
+        root: &'a mut dyn Node,
+        config: RunConfig,
+        limits: SafetyLimits,
+        sink: &'a mut dyn TraceSink,
+    ) -> Self {
+        let trace = Trace::keeping_no_rows(root.phase_names());
+        Self::start(plant, root, config, limits, trace, Some(sink))
+    }
+
+    /// [`Runner::with_limits`] keeping all rows in memory and also giving each to `sink`.
+    pub fn keeping_rows_with_sink(
+        plant: &'a mut dyn Plant,
+        root: &'a mut dyn Node,
+        config: RunConfig,
+        limits: SafetyLimits,
+        sink: &'a mut dyn TraceSink,
+    ) -> Self {
+        let period_ns = plant.spec().control_period_ns.max(1);
+        let ticks = config.duration_ns.div_ceil(period_ns) as usize + 1;
+        let trace = Trace::with_capacity(root.phase_names(), ticks);
+        Self::start(plant, root, config, limits, trace, Some(sink))
+    }
+
+    fn start(
+        plant: &'a mut dyn Plant,
+        root: &'a mut dyn Node,
+        config: RunConfig,
+        limits: SafetyLimits,
+        mut trace: Trace,
+        sink: Option<&'a mut dyn TraceSink>,
+    ) -> Self {
         plant.reset(config.seed);
         let spec = plant.spec();
         let max_command = spec.max_command;
         let period_ns = spec.control_period_ns.max(1);
         let (actuated, modes) = (spec.actuated, spec.modes.union(ModeSet::VELOCITY));
-        let ticks = config.duration_ns.div_ceil(period_ns) as usize + 1;
-        let mut trace = Trace::with_capacity(root.phase_names(), ticks);
         trace.stored_names = root.stored().into_iter().map(|(name, _)| name).collect();
         trace.up_in_base = spec.up_in_base;
+        trace.sensors = spec.sensor_set();
         let mut percepts = Percepts::default();
         plant.sense(&mut percepts);
         let log = TickLog::default();
@@ -138,8 +188,28 @@ impl<'a> Runner<'a> {
             modes,
             safety: SafetyMonitor::new(limits),
             trace,
+            sink,
+            last_phase: None,
             outcome: None,
         }
+    }
+
+    /// Ends the run from outside (a signal, a caller's deadline): the task is halted
+    /// and the outcome is [`Outcome::Interrupted`]; the trace keeps every tick recorded
+    /// so far. A run that has already ended keeps its outcome.
+    pub fn interrupt(&mut self) -> Outcome {
+        if let Some(outcome) = self.outcome {
+            return outcome;
+        }
+        let ctx = TickContext {
+            now_ns: self.now_ns,
+            period_ns: self.period_ns,
+            percepts: &self.percepts,
+            log: &self.log,
+        };
+        self.root.halt(&ctx);
+        self.outcome = Some(Outcome::Interrupted);
+        Outcome::Interrupted
     }
 
     /// Runs one control tick; returns the outcome once the run has ended. The tick that
@@ -165,17 +235,22 @@ impl<'a> Runner<'a> {
         };
         let status = self.root.tick(&ctx, &mut self.effort);
         let (command, fault) = self.command();
-        self.trace.record(TraceRow {
-            time_ns: self.now_ns,
-            phase: self.log.phase(),
-            events: self.log.events(),
-            writes: self.log.writes(),
-            status,
-            command: command.velocity,
-            mode: command.mode.kind(),
-            percepts: self.percepts,
-            truth: self.plant.ground_truth(),
-        });
+        record(
+            &mut self.trace,
+            &mut self.sink,
+            &mut self.last_phase,
+            TraceRow {
+                time_ns: self.now_ns,
+                phase: self.log.phase(),
+                events: self.log.events(),
+                writes: self.log.writes(),
+                status,
+                command: command.velocity,
+                mode: command.mode.kind(),
+                percepts: self.percepts,
+                truth: self.plant.ground_truth(),
+            },
+        );
         let next_ns = self.now_ns + self.period_ns;
         let outcome = match (status, fault) {
             (Status::Done, _) => Some(Outcome::Succeeded),
@@ -201,17 +276,23 @@ impl<'a> Runner<'a> {
         self.log
             .note_events(crate::event_kind::EventSet::of(SafetyStop::EVENT));
         self.trace.safety_stop = Some(stop);
-        self.trace.record(TraceRow {
-            time_ns: self.now_ns,
-            phase: self.trace.rows().last().and_then(|r| r.phase),
-            events: self.log.events(),
-            writes: self.log.writes(),
-            status: Status::Failed,
-            command: AxisVector::zeros(),
-            mode: ModeKind::Velocity,
-            percepts: self.percepts,
-            truth: self.plant.ground_truth(),
-        });
+        let phase = self.last_phase;
+        record(
+            &mut self.trace,
+            &mut self.sink,
+            &mut self.last_phase,
+            TraceRow {
+                time_ns: self.now_ns,
+                phase,
+                events: self.log.events(),
+                writes: self.log.writes(),
+                status: Status::Failed,
+                command: AxisVector::zeros(),
+                mode: ModeKind::Velocity,
+                percepts: self.percepts,
+                truth: self.plant.ground_truth(),
+            },
+        );
         let ctx = TickContext {
             now_ns: self.now_ns,
             period_ns: self.period_ns,
@@ -231,6 +312,11 @@ impl<'a> Runner<'a> {
                 return (outcome, self.trace);
             }
         }
+    }
+
+    /// The trace, for a run driven by [`Runner::step`] (ended or not).
+    pub fn into_trace(self) -> Trace {
+        self.trace
     }
 
     /// The trace so far.
@@ -270,5 +356,20 @@ impl<'a> Runner<'a> {
             None
         };
         (Command { velocity, mode }, fault)
+    }
+}
+
+/// Records a row in the trace, hands it to the sink, and remembers its phase (for the
+/// row of a safety stop, which has no phase machine tick of its own).
+fn record(
+    trace: &mut Trace,
+    sink: &mut Option<&mut dyn TraceSink>,
+    last_phase: &mut Option<u16>,
+    row: TraceRow,
+) {
+    *last_phase = row.phase;
+    trace.record(row);
+    if let Some(sink) = sink.as_deref_mut() {
+        sink.record(trace, &row);
     }
 }

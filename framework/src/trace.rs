@@ -46,10 +46,15 @@ pub struct Trace {
     pub stored_names: Vec<String>,
     /// The plant's up direction in its base frame ([`crate::PlantSpec::up_in_base`]).
     pub up_in_base: nalgebra::Vector3<f64>,
+    /// The kinds of sensor the plant carries ([`crate::PlantSpec::sensor_set`]): a
+    /// trace written as the run goes knows from the first tick which per-tick channels
+    /// it will carry.
+    pub sensors: crate::percepts::SensorSet,
     /// Why the safety layer stopped the run, if it did (the last row carries the
     /// `SafetyStop` event).
     pub safety_stop: Option<crate::safety::SafetyStop>,
     rows: Vec<TraceRow>,
+    ticks: usize,
 }
 
 impl Trace {
@@ -59,9 +64,22 @@ impl Trace {
             phase_names,
             stored_names: Vec::new(),
             up_in_base: nalgebra::Vector3::z(),
+            sensors: crate::percepts::SensorSet::EMPTY,
             safety_stop: None,
             rows: Vec::with_capacity(ticks),
+            ticks: 0,
         }
+    }
+
+    /// A trace that keeps no rows, only its names and the count of ticks recorded: the
+    /// form of a long run whose rows stream to a [`crate::TraceSink`] as they happen.
+    pub fn keeping_no_rows(phase_names: Vec<String>) -> Self {
+        Trace::with_capacity(phase_names, 0)
+    }
+
+    /// How many ticks were recorded, kept or not.
+    pub fn ticks(&self) -> usize {
+        self.ticks
     }
 
     /// What a row stored, as `name=value` items separated by `; ` ("" if nothing).
@@ -75,8 +93,10 @@ impl Trace {
             .join("; ")
     }
 
-    /// Appends a row (dropped, never reallocating, if the buffer is full).
+    /// Appends a row (dropped, never reallocating, if the buffer is full); the tick is
+    /// counted either way.
     pub fn record(&mut self, row: TraceRow) {
+        self.ticks += 1;
         if self.rows.len() < self.rows.capacity() {
             self.rows.push(row);
         }
@@ -96,28 +116,43 @@ impl Trace {
 
     /// Writes the trace as CSV with a header row.
     pub fn write_csv(&self, mut out: impl Write) -> io::Result<()> {
-        writeln!(out, "{}", csv_header().join(","))?;
+        write_csv_header(&mut out)?;
+        let mut line = String::new();
         for row in &self.rows {
-            let fields = self.fields(row);
-            let mut line = String::new();
-            for (i, f) in fields.iter().enumerate() {
-                if i > 0 {
-                    line.push(',');
-                }
-                match f {
-                    Field::Num(x) if x.is_finite() => line.push_str(&format!("{x}")),
-                    Field::Num(_) => {}
-                    Field::Text(t) if t.contains([',', '"']) => {
-                        line.push('"');
-                        line.push_str(&t.replace('"', "\"\""));
-                        line.push('"');
-                    }
-                    Field::Text(t) => line.push_str(t),
-                }
-            }
-            writeln!(out, "{line}")?;
+            self.write_csv_row(row, &mut line, &mut out)?;
         }
         Ok(())
+    }
+
+    /// Writes one row as a CSV line (with its newline), formatted in `line` (a buffer
+    /// the caller keeps, so that a long run reuses it).
+    pub fn write_csv_row(
+        &self,
+        row: &TraceRow,
+        line: &mut String,
+        mut out: impl Write,
+    ) -> io::Result<()> {
+        use std::fmt::Write as _;
+        line.clear();
+        for (i, f) in self.fields(row).iter().enumerate() {
+            if i > 0 {
+                line.push(',');
+            }
+            match f {
+                Field::Num(x) if x.is_finite() => {
+                    let _ = write!(line, "{x}");
+                }
+                Field::Num(_) => {}
+                Field::Text(t) if t.contains([',', '"']) => {
+                    line.push('"');
+                    line.push_str(&t.replace('"', "\"\""));
+                    line.push('"');
+                }
+                Field::Text(t) => line.push_str(t),
+            }
+        }
+        line.push('\n');
+        out.write_all(line.as_bytes())
     }
 
     /// Writes the trace as JSON Lines: one object per tick with the CSV's keys
@@ -125,25 +160,36 @@ impl Trace {
     pub fn write_jsonl(&self, mut out: impl Write) -> io::Result<()> {
         let header = csv_header();
         for row in &self.rows {
-            let mut obj = serde_json::Map::new();
-            for (key, f) in header.iter().zip(self.fields(row)) {
-                let value = match f {
-                    Field::Num(x) => serde_json::Number::from_f64(x)
-                        .map_or(serde_json::Value::Null, serde_json::Value::Number),
-                    Field::Text(t) if key == "events" => serde_json::Value::Array(
-                        t.split(' ')
-                            .filter(|s| !s.is_empty())
-                            .map(|s| s.into())
-                            .collect(),
-                    ),
-                    Field::Text(t) => t.into(),
-                };
-                obj.insert(key.clone(), value);
-            }
-            serde_json::to_writer(&mut out, &obj)?;
-            writeln!(out)?;
+            self.write_jsonl_row(row, &header, &mut out)?;
         }
         Ok(())
+    }
+
+    /// Writes one row as a JSON Lines object (with its newline); `header` is
+    /// [`csv_header`], computed once by the caller.
+    pub fn write_jsonl_row(
+        &self,
+        row: &TraceRow,
+        header: &[String],
+        mut out: impl Write,
+    ) -> io::Result<()> {
+        let mut obj = serde_json::Map::new();
+        for (key, f) in header.iter().zip(self.fields(row)) {
+            let value = match f {
+                Field::Num(x) => serde_json::Number::from_f64(x)
+                    .map_or(serde_json::Value::Null, serde_json::Value::Number),
+                Field::Text(t) if key == "events" => serde_json::Value::Array(
+                    t.split(' ')
+                        .filter(|s| !s.is_empty())
+                        .map(|s| s.into())
+                        .collect(),
+                ),
+                Field::Text(t) => t.into(),
+            };
+            obj.insert(key.clone(), value);
+        }
+        serde_json::to_writer(&mut out, &obj)?;
+        writeln!(out)
     }
 
     /// The values of a numeric column (as [`csv_header`] names it), one per row, NaN
@@ -194,6 +240,11 @@ const LEADING: [&str; 13] = [
     "t_s", "phase", "events", "stored", "status", "cmd_vx", "cmd_vy", "cmd_vz", "cmd_wx", "cmd_wy",
     "cmd_wz", "cmd_grip", "mode",
 ];
+
+/// Writes the CSV header line ([`csv_header`]) with its newline.
+pub fn write_csv_header(mut out: impl Write) -> io::Result<()> {
+    writeln!(out, "{}", csv_header().join(","))
+}
 
 /// The names of the trace's numeric columns (time, the command, every percept and
 /// ground-truth column), as [`csv_header`] writes them.

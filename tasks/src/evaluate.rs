@@ -4,7 +4,10 @@ use std::time::Instant;
 
 use deft_framework::form::{NonNegative, Positive};
 use deft_framework::store::StoredValue;
-use deft_framework::{Metrics, Outcome, RunConfig, Runner, Trace, seconds_to_nanos};
+use deft_framework::{
+    Metrics, MetricsMeter, NoSink, Outcome, RunConfig, Runner, Tee, Trace, TraceSink,
+    seconds_to_nanos,
+};
 use serde::Serialize;
 
 use crate::format::number;
@@ -103,23 +106,117 @@ impl RunReport {
     }
 }
 
-/// Runs a loaded scenario (with `seed` instead of the file's, if given).
+/// Runs a loaded scenario (with `seed` instead of the file's, if given), keeping every
+/// row of its trace in memory (for reports and plots).
 pub fn run(scenario: &mut LoadedScenario, seed: Option<u64>) -> RunReport {
+    run_with(scenario, seed, Rows::All, None, &|| false)
+}
+
+/// Which rows a run keeps in memory.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Rows {
+    /// Every row (the report's figures and the tests read them).
+    All,
+    /// Only if a metric of the scenario needs the trace's rows ([`needs_rows`]): the
+    /// outcome, [`Metrics`] and the expectations on them are measured as the run goes,
+    /// and the run's memory does not grow with its length.
+    AsNeeded,
+}
+
+/// Runs a loaded scenario, handing every row to `sink` (a trace file) as it is
+/// recorded, and asking `stop` before each tick whether to end the run early: then, or
+/// if the plant or the task panics, the outcome is [`Outcome::Interrupted`] and the
+/// report covers the ticks run until then (the panic's message goes to stderr as
+/// usual).
+pub fn run_with(
+    scenario: &mut LoadedScenario,
+    seed: Option<u64>,
+    rows: Rows,
+    sink: Option<&mut dyn TraceSink>,
+    stop: &dyn Fn() -> bool,
+) -> RunReport {
     let seed = seed.unwrap_or(scenario.spec.seed);
     // Checked positive and finite at load; the fallback only guards a huge value.
     let duration_ns = seconds_to_nanos(scenario.spec.duration).unwrap_or(u64::MAX / 4);
     let plant_name = scenario.plant.spec().name;
     let started = Instant::now();
     let limits = scenario.spec.limits.over(scenario.plant.spec().safety);
-    let runner = Runner::with_limits(
-        scenario.plant.as_mut(),
-        scenario.root.as_mut(),
-        RunConfig { duration_ns, seed },
-        limits,
-    );
-    let (outcome, trace) = runner.run();
+    let keep = rows == Rows::All || needs_rows(&scenario.spec);
+    let mut meter = MetricsMeter::default();
+    let mut no_sink = NoSink;
+    let file: &mut dyn TraceSink = match sink {
+        Some(sink) => sink,
+        None => &mut no_sink,
+    };
+    let mut tee = Tee(&mut meter, file);
+    let config = RunConfig { duration_ns, seed };
+    let (plant, root) = (scenario.plant.as_mut(), scenario.root.as_mut());
+    let mut runner = if keep {
+        Runner::keeping_rows_with_sink(plant, root, config, limits, &mut tee)
+    } else {
+        Runner::streaming(plant, root, config, limits, &mut tee)
+    };
+    let ended = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        loop {
+            if stop() {
+                return runner.interrupt();
+            }
+            if let Some(outcome) = runner.step() {
+                return outcome;
+            }
+        }
+    }));
+    let outcome = ended.unwrap_or(Outcome::Interrupted);
+    let trace = runner.into_trace();
     let wall_time_s = started.elapsed().as_secs_f64();
-    let metrics = Metrics::of(&trace);
+    let metrics = meter.finish(&trace);
+    report(
+        scenario,
+        seed,
+        plant_name,
+        outcome,
+        trace,
+        metrics,
+        wall_time_s,
+    )
+}
+
+/// Whether a metric of the scenario (in its expectations or thesis rows) is measured
+/// from the trace's rows rather than from [`Metrics`].
+pub fn needs_rows(spec: &crate::spec::ScenarioSpec) -> bool {
+    let from_rows = |m: &MetricSpec| !from_metrics(m);
+    spec.expect.iter().any(|e| match e {
+        Expectation::Metric(s) => from_rows(&s.metric),
+        _ => false,
+    }) || spec.reproduces.iter().any(|r| from_rows(&r.metric))
+}
+
+/// Whether a metric is one of [`Metrics`] (or a ratio of two), measured as the run goes.
+fn from_metrics(m: &MetricSpec) -> bool {
+    match m {
+        MetricSpec::EndTime
+        | MetricSpec::PhaseEntered(_)
+        | MetricSpec::PeakObjectForce
+        | MetricSpec::PeakObjectTorque
+        | MetricSpec::PeakGraspForce
+        | MetricSpec::FinalGraspForce
+        | MetricSpec::ObjectLift
+        | MetricSpec::FinalObjectYaw => true,
+        MetricSpec::Ratio(a, b) => from_metrics(a) && from_metrics(b),
+        _ => false,
+    }
+}
+
+/// Judges a finished run: its expectations and thesis rows.
+fn report(
+    scenario: &LoadedScenario,
+    seed: u64,
+    plant_name: &'static str,
+    outcome: Outcome,
+    trace: Trace,
+    metrics: Metrics,
+    wall_time_s: f64,
+) -> RunReport {
     let expectations = scenario
         .spec
         .expect

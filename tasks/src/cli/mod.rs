@@ -27,16 +27,24 @@ use crate::sweep::SeedRange;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Exit {
     /// Everything succeeded.
-    Ok = 0,
+    Ok,
     /// A task failed or an expectation or thesis band was not met.
-    Failed = 1,
+    Failed,
     /// Bad input: a malformed or impossible file, an unknown name, a bad argument.
-    BadInput = 2,
+    BadInput,
+    /// A signal stopped the run (its number): exit status 128 + the number, 130 for
+    /// SIGINT, as a shell reports a process the signal killed.
+    Signal(i32),
 }
 
 impl From<Exit> for ExitCode {
     fn from(e: Exit) -> ExitCode {
-        ExitCode::from(e as u8)
+        ExitCode::from(match e {
+            Exit::Ok => 0,
+            Exit::Failed => 1,
+            Exit::BadInput => 2,
+            Exit::Signal(n) => u8::try_from(128 + n.clamp(0, 127)).unwrap_or(255),
+        })
     }
 }
 
@@ -64,6 +72,10 @@ enum Command {
         /// Use this seed instead of the scenario's.
         #[arg(long)]
         seed: Option<u64>,
+        /// Run for this long instead of the scenario's duration, seconds of simulated
+        /// time (a long run: memory does not grow with it).
+        #[arg(long, value_name = "SECONDS")]
+        duration: Option<f64>,
     },
     /// Validate a task, scenario or analysis file and say what it found.
     Check {
@@ -151,7 +163,8 @@ pub fn main() -> ExitCode {
             trace,
             json,
             seed,
-        } => run::run(&scenario, trace.as_deref(), json, seed),
+            duration,
+        } => run::run(&scenario, trace.as_deref(), json, seed, duration),
         Command::Check { file, plant } => check::check(&file, plant.as_deref()),
         Command::Test { paths } => test::test(&paths),
         Command::List => list::list(),

@@ -1,36 +1,29 @@
 //! `deft run`.
 
 use std::fs::File;
-use std::io::{BufWriter, Write};
+use std::io::BufWriter;
 use std::path::Path;
 
-use deft_framework::Trace;
+use deft_framework::{Outcome, TraceSink, seconds_to_nanos};
 
 use super::{Exit, summary};
-use crate::evaluate;
-use crate::mcap_trace::write_mcap;
+use crate::evaluate::{self, Rows};
+use crate::interrupt;
 use crate::scenario::load_scenario;
+use crate::trace_file::{TraceFile, TraceFormat};
 
-/// How a trace file is written, from its extension.
-#[derive(Clone, Copy)]
-enum TraceFormat {
-    Csv,
-    JsonLines,
-    Mcap,
-}
-
-fn trace_format(path: &Path) -> Option<TraceFormat> {
-    match path.extension()?.to_str()? {
-        "csv" => Some(TraceFormat::Csv),
-        "jsonl" => Some(TraceFormat::JsonLines),
-        "mcap" => Some(TraceFormat::Mcap),
-        _ => None,
-    }
-}
-
-/// Runs one scenario and prints its summary.
-pub fn run(path: &Path, trace: Option<&Path>, json: bool, seed: Option<u64>) -> Exit {
-    let format = match trace.map(|t| (t, trace_format(t))) {
+/// Runs one scenario and prints its summary. The trace file is written as the run goes;
+/// SIGINT or SIGTERM (or a panic) ends the run early with a valid trace up to its last
+/// tick, an "interrupted" summary and exit status 128 + the signal (130 for SIGINT).
+/// `duration_s` replaces the scenario's duration.
+pub fn run(
+    path: &Path,
+    trace: Option<&Path>,
+    json: bool,
+    seed: Option<u64>,
+    duration_s: Option<f64>,
+) -> Exit {
+    let format = match trace.map(|t| (t, TraceFormat::of(t))) {
         Some((t, None)) => {
             errln!(
                 "error: cannot tell the trace format of `{}`: name it *.mcap, *.csv or *.jsonl",
@@ -48,6 +41,12 @@ pub fn run(path: &Path, trace: Option<&Path>, json: bool, seed: Option<u64>) -> 
         }
         return run_node_test(path, trace);
     }
+    if let Some(d) = duration_s
+        && !(d.is_finite() && d > 0.0 && seconds_to_nanos(d).is_some())
+    {
+        errln!("error: --duration {d} is not a duration: give a positive number of seconds");
+        return Exit::BadInput;
+    }
     let mut scenario = match load_scenario(path) {
         Ok(s) => s,
         Err(d) => {
@@ -55,12 +54,28 @@ pub fn run(path: &Path, trace: Option<&Path>, json: bool, seed: Option<u64>) -> 
             return Exit::BadInput;
         }
     };
+    if let Some(d) = duration_s {
+        scenario.spec.duration = d;
+    }
     for w in &scenario.warnings {
         errln!("{w}");
     }
-    let report = evaluate::run(&mut scenario, seed);
-    if let (Some(t), Some(format)) = (trace, format)
-        && let Err(e) = write_trace(&report.trace, format, t)
+    let mut file = match (trace, format) {
+        (Some(t), Some(format)) => match TraceFile::create(t, format) {
+            Ok(f) => Some(f),
+            Err(e) => {
+                errln!("error: cannot write the trace to `{}`: {e}", t.display());
+                return Exit::BadInput;
+            }
+        },
+        _ => None,
+    };
+    interrupt::install();
+    let stop = || interrupt::received().is_some();
+    let sink = file.as_mut().map(|f| f as &mut dyn TraceSink);
+    let report = evaluate::run_with(&mut scenario, seed, Rows::AsNeeded, sink, &stop);
+    if let (Some(t), Some(file)) = (trace, file)
+        && let Err(e) = file.finish(&report.trace)
     {
         errln!("error: cannot write the trace to `{}`: {e}", t.display());
         return Exit::BadInput;
@@ -70,32 +85,15 @@ pub fn run(path: &Path, trace: Option<&Path>, json: bool, seed: Option<u64>) -> 
     } else {
         super::output::out(&summary::text(path, &report));
         if let Some(t) = trace {
-            outln!(
-                "trace      {} ({} rows)",
-                t.display(),
-                report.trace.rows().len()
-            );
+            outln!("trace      {} ({} rows)", t.display(), report.trace.ticks());
         }
     }
-    if report.passed() {
-        Exit::Ok
-    } else {
-        Exit::Failed
+    match (report.outcome, interrupt::received()) {
+        (Outcome::Interrupted, Some(signal)) => Exit::Signal(signal),
+        (Outcome::Interrupted, None) => Exit::Failed,
+        _ if report.passed() => Exit::Ok,
+        _ => Exit::Failed,
     }
-}
-
-/// Writes `trace` to the file `path` in `format`, flushing it so that no write error is
-/// lost when the buffer is dropped.
-fn write_trace(trace: &Trace, format: TraceFormat, path: &Path) -> Result<(), String> {
-    let mut out = BufWriter::new(File::create(path).map_err(|e| e.to_string())?);
-    let written = match format {
-        TraceFormat::Csv => trace.write_csv(&mut out),
-        TraceFormat::JsonLines => trace.write_jsonl(&mut out),
-        TraceFormat::Mcap => return write_mcap(trace, out).map_err(|e| e.to_string()),
-    };
-    written
-        .and_then(|()| out.flush())
-        .map_err(|e| e.to_string())
 }
 
 /// Runs one node test, prints each expectation's result, and writes its tick-by-tick

@@ -20,7 +20,7 @@ pub fn text(path: &Path, r: &RunReport) -> String {
         r.outcome,
         m.end_time_s,
         r.wall_time_s * 1e3,
-        r.trace.rows().len()
+        r.trace.ticks()
     );
     let phases: Vec<String> = m
         .phases
@@ -82,7 +82,7 @@ pub fn json(path: &Path, r: &RunReport) -> serde_json::Value {
         "safety_stop": r.trace.safety_stop,
         "sim_time_s": r.metrics.end_time_s,
         "wall_time_s": r.wall_time_s,
-        "ticks": r.trace.rows().len(),
+        "ticks": r.trace.ticks(),
         "metrics": r.metrics,
         "expectations": r.expectations,
         "thesis": r.thesis_rows,

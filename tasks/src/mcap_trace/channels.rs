@@ -3,16 +3,18 @@
 //!
 //! A channel is written only if the trace carries its signal group on some tick (a plant
 //! without a wrist sensor gets no `/deft/wrist`, a task that stores nothing no
-//! `/deft/stored`): one pass over the rows decides it, and Foxglove then lists only
-//! topics with something in them. A per-tick channel, once written, has a message on
-//! every tick, with `null` for a value not sensed on that tick, so its message count is
-//! the trace's row count.
+//! `/deft/stored`): the channel is added to the file on the first tick that carries it,
+//! as the run goes, and Foxglove then lists only topics with something in them. A
+//! per-tick channel, once written, has a message on every tick from then on, with `null`
+//! for a value not sensed on that tick (a plant's channels are carried from the first
+//! tick, so its message count is the trace's row count).
 
 use std::collections::BTreeMap;
 
 use serde::Serialize;
 use serde_json::Value;
 
+use deft_framework::percepts::{SensorKind, SensorSet};
 use deft_framework::trace::{Trace, TraceRow};
 
 use super::foxglove::{
@@ -164,36 +166,62 @@ impl Channel {
 
     /// Whether some row of `trace` carries this channel's signal group.
     pub fn carried_by(self, trace: &Trace) -> bool {
-        let fingers = |has: fn(&deft_framework::percepts::FingerPercepts) -> bool| {
-            move |row: &TraceRow| row.percepts.fingers.iter().any(has)
-        };
-        let rows = trace.rows();
+        trace.rows().iter().any(|row| self.carried_on(row))
+    }
+
+    /// Whether a plant with `sensors` carries this channel's signal group on every tick
+    /// (a per-tick sensor channel is then written from the first tick, before the
+    /// sensor's first sample arrives).
+    pub fn declared_by(self, sensors: SensorSet) -> bool {
+        let any = |kinds: &[SensorKind]| kinds.iter().any(|&k| sensors.contains(k));
         match self {
-            Channel::ToolPose | Channel::ToolState => {
-                rows.iter().any(|r| r.percepts.tool.is_some())
-            }
-            Channel::Transforms => rows
-                .iter()
-                .any(|r| r.percepts.tool.is_some() || r.truth.object_pose_in_base.is_some()),
-            Channel::Command | Channel::GroundTruth => !rows.is_empty(),
-            Channel::FingerForces => rows.iter().any(fingers(|f| {
-                f.contact_force_n.is_some() || f.tactile.is_some() || f.tip_wrench.is_some()
-            })),
-            Channel::Tactile => rows.iter().any(fingers(|f| f.tactile.is_some())),
-            Channel::StressRate => rows.iter().any(fingers(|f| {
-                f.stress_rate_v.is_some() || f.skin_acceleration_m_s2.is_some()
-            })),
-            Channel::Wrist => rows.iter().any(|r| r.percepts.wrist.is_some()),
-            Channel::Events => rows.iter().any(|r| !r.events.is_empty()),
-            Channel::Phase => rows.iter().any(|r| r.phase.is_some()),
-            Channel::Stored => rows.iter().any(|r| !r.writes.is_empty()),
-            Channel::ObjectPose => rows.iter().any(|r| r.truth.object_pose_in_base.is_some()),
+            Channel::FingerForces => any(&[
+                SensorKind::FingerForce,
+                SensorKind::TactileArray,
+                SensorKind::FingertipForceTorque,
+            ]),
+            Channel::StressRate => any(&[SensorKind::StressRate, SensorKind::Accelerometer]),
+            Channel::Wrist => any(&[SensorKind::WristForce]),
+            _ => false,
         }
     }
 
-    /// Writes row `i`'s message on this channel as JSON into `out` (cleared first);
-    /// `false` if the channel has no message on that tick.
-    pub fn encode(self, trace: &Trace, i: usize, out: &mut Vec<u8>) -> serde_json::Result<bool> {
+    /// Whether `row` carries this channel's signal group.
+    pub fn carried_on(self, row: &TraceRow) -> bool {
+        let fingers = |has: fn(&deft_framework::percepts::FingerPercepts) -> bool| {
+            row.percepts.fingers.iter().any(has)
+        };
+        match self {
+            Channel::ToolPose | Channel::ToolState => row.percepts.tool.is_some(),
+            Channel::Transforms => {
+                row.percepts.tool.is_some() || row.truth.object_pose_in_base.is_some()
+            }
+            Channel::Command | Channel::GroundTruth => true,
+            Channel::FingerForces => fingers(|f| {
+                f.contact_force_n.is_some() || f.tactile.is_some() || f.tip_wrench.is_some()
+            }),
+            Channel::Tactile => fingers(|f| f.tactile.is_some()),
+            Channel::StressRate => {
+                fingers(|f| f.stress_rate_v.is_some() || f.skin_acceleration_m_s2.is_some())
+            }
+            Channel::Wrist => row.percepts.wrist.is_some(),
+            Channel::Events => !row.events.is_empty(),
+            Channel::Phase => row.phase.is_some(),
+            Channel::Stored => !row.writes.is_empty(),
+            Channel::ObjectPose => row.truth.object_pose_in_base.is_some(),
+        }
+    }
+
+    /// Writes `row`'s message on this channel as JSON into `out` (cleared first);
+    /// `false` if the channel has no message on that tick. `before` is the phase of the
+    /// row before (`None` for the first row).
+    pub fn encode(
+        self,
+        trace: &Trace,
+        row: &TraceRow,
+        before: Option<Option<u16>>,
+        out: &mut Vec<u8>,
+    ) -> serde_json::Result<bool> {
         fn put(out: &mut Vec<u8>, message: Option<impl Serialize>) -> serde_json::Result<bool> {
             out.clear();
             match message {
@@ -201,7 +229,6 @@ impl Channel {
                 None => Ok(false),
             }
         }
-        let row = &trace.rows()[i];
         let pose_in_base = |pose: Option<nalgebra::Isometry3<f64>>| {
             pose.map(|pose| PoseInFrame {
                 timestamp: Time::from_nanos(row.time_ns),
@@ -233,7 +260,7 @@ impl Channel {
             Channel::StressRate => put(out, Some(StressRateMessage::from_row(row))),
             Channel::Wrist => put(out, Some(WristMessage::from_row(row))),
             Channel::Events => put(out, EventsMessage::from_row(row)),
-            Channel::Phase => put(out, PhaseMessage::from_row(trace, i)),
+            Channel::Phase => put(out, PhaseMessage::from_row(trace, row, before)),
             Channel::Stored => put(out, StoredMessage::from_row(trace, row)),
             Channel::ObjectPose => put(out, pose_in_base(object_pose)),
             Channel::GroundTruth => put(out, Some(GroundTruthMessage::from_row(row))),

@@ -267,12 +267,10 @@ pub struct PhaseMessage {
 }
 
 impl PhaseMessage {
-    /// Row `i`'s phase, if it is the first row or its phase differs from the row
-    /// before's.
-    pub fn from_row(trace: &Trace, i: usize) -> Option<Self> {
-        let rows = trace.rows();
-        let row = &rows[i];
-        let changed = i.checked_sub(1).is_none_or(|p| rows[p].phase != row.phase);
+    /// `row`'s phase, if it is the first row (`before` is `None`) or its phase differs
+    /// from the phase of the row before (`before`).
+    pub fn from_row(trace: &Trace, row: &TraceRow, before: Option<Option<u16>>) -> Option<Self> {
+        let changed = before.is_none_or(|phase| phase != row.phase);
         changed.then(|| PhaseMessage {
             timestamp: Time::from_nanos(row.time_ns),
             index: row.phase,

@@ -7,8 +7,9 @@
 //! shows them; the command, finger forces, tactile frames, stress-rate strips, wrist
 //! wrench, events, phase changes, stored values and ground truth as `deft.*` messages
 //! whose fields carry their units. Every message is logged and published at its tick's
-//! simulated time, ns. The trace is complete when written: this runs after the control
-//! loop, never on a tick.
+//! simulated time, ns. [`McapStream`] writes the file as the run goes (a channel is added
+//! on the first tick that carries it); the file is valid once it is finished, which
+//! `deft run` does when the run ends, is interrupted, or panics.
 
 mod channels;
 mod foxglove;
@@ -17,7 +18,7 @@ mod schemas;
 mod writer;
 
 pub use channels::Channel;
-pub use writer::write_mcap;
+pub use writer::{McapStream, write_mcap};
 
 /// Why an MCAP trace could not be written.
 #[derive(Debug, thiserror::Error)]
