@@ -361,7 +361,7 @@ pub fn sections() -> Vec<Section> {
     vec![
         Section {
             title: "Files",
-            intro: "A task file holds one Task(...); a scenario file one Scenario(...); a node-test file (`*.test.ron`) one NodeTest(...); an analysis file (`*.analysis.ron`) one Analysis(...).",
+            intro: "A task file holds one Task(...); a scenario file one Scenario(...); a node-test file (`*.test.ron`) one NodeTest(...); an analysis file (`*.analysis.ron`) one Analysis(...); a sweep file (`*.sweep.ron`) one Sweep(...), in the Sweeps section.",
             items: files(),
         },
         Section {
@@ -447,6 +447,15 @@ pub fn sections() -> Vec<Section> {
             title: "Node-test expectations",
             intro: "A node test's `expect: [...]`; each names the file, line and column when it fails.",
             items: crate::spec::NodeExpectation::docs(),
+        },
+        Section {
+            title: "Sweeps",
+            intro: "A sweep file (`*.sweep.ron`, run by `deft sweep FILE [--shard K/N]`) and what its `vary: [...]` can hold: each names a number the base scenario writes, by its path (`plant.object.friction`, `plant.tool_position[2]`). The CSV has one row per trial (trial, seed, group, the varied values, outcome, passed, every metric, thesis row and `report:` metric); the summary, per group, the success and pass rates and each column's mean ± sd, min, median and max.",
+            items: [
+                vec![crate::study::SweepSpec::DOC, crate::study::SeedsSpec::DOC],
+                crate::study::VarySpec::docs(),
+            ]
+            .concat(),
         },
         Section {
             title: "Event kinds, localisation methods, statistics",

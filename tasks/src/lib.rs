@@ -28,5 +28,6 @@ pub mod report;
 pub mod scenario;
 pub mod source;
 pub mod spec;
+pub mod study;
 pub mod sweep;
 pub mod trace_file;

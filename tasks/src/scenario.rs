@@ -8,8 +8,8 @@ use deft_framework::{Node, Plant};
 
 use crate::build::{build_task, build_task_counting};
 use crate::check::Checker;
-use crate::load::{Diagnostics, Parsed, load};
-use crate::source::Diagnostic;
+use crate::load::{Diagnostics, Parsed, load, parse};
+use crate::source::{Diagnostic, MAX_SOURCE_BYTES, SourceFile};
 use crate::spec::{ScenarioSpec, TaskSource, TaskSpec};
 
 /// A scenario ready to run.
@@ -28,7 +28,15 @@ pub struct LoadedScenario {
 
 /// Loads a scenario file and everything it refers to.
 pub fn load_scenario(path: &Path) -> Result<LoadedScenario, Diagnostics> {
-    let parsed: Parsed<ScenarioSpec> = load(path)?;
+    load_scenario_source(SourceFile::load(path, MAX_SOURCE_BYTES)?)
+}
+
+/// Loads a scenario from text already read (a sweep's variant of a scenario file): a
+/// task file it names is found relative to `file.path`, as for the file itself.
+pub fn load_scenario_source(file: SourceFile) -> Result<LoadedScenario, Diagnostics> {
+    let path = file.path.clone();
+    let path = path.as_path();
+    let parsed: Parsed<ScenarioSpec> = parse(file)?;
     let mut c = parsed.checker();
     let plant = c.field("plant", |c| match parsed.spec.plant.build() {
         Ok(plant) => Some(plant),

@@ -12,6 +12,7 @@ mod reproduce;
 mod run;
 mod show;
 mod summary;
+mod sweep;
 mod test;
 
 pub use crate::format::number;
@@ -129,6 +130,30 @@ enum Command {
         #[command(subcommand)]
         analysis: analyze::Analysis,
     },
+    /// Run a sweep file (`*.sweep.ron`): many trials of one scenario, seeds and numbers
+    /// varied, on every core; one CSV row per trial and a summary per group (see the
+    /// Sweeps section of `deft list`). `deft sweep merge` combines shards.
+    #[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+    Sweep {
+        #[command(subcommand)]
+        action: Option<sweep::SweepAction>,
+        /// The sweep file.
+        #[arg(required = true)]
+        file: Option<PathBuf>,
+        /// Run only the K-th of N deterministic slices of the trials (`--shard 2/4`);
+        /// `deft sweep merge` puts the slices back together.
+        #[arg(long, value_name = "K/N")]
+        shard: Option<crate::study::Shard>,
+        /// The CSV to write (default: the sweep's name, `.csv`).
+        #[arg(long, value_name = "FILE")]
+        csv: Option<PathBuf>,
+        /// The summary JSON to write (default: the sweep's name, `.summary.json`).
+        #[arg(long, value_name = "FILE")]
+        summary: Option<PathBuf>,
+        /// No progress bar.
+        #[arg(long)]
+        quiet: bool,
+    },
     /// Draw a task's tree (a task file, or a scenario's task): an indented text tree,
     /// or an SVG or Graphviz dot file.
     Show {
@@ -182,6 +207,32 @@ pub fn main() -> ExitCode {
         }
         Command::Report { paths, out } => report::report(&paths, &out),
         Command::Analyze { analysis } => analyze::analyze(analysis),
+        Command::Sweep {
+            action:
+                Some(sweep::SweepAction::Merge {
+                    shards,
+                    csv,
+                    summary,
+                }),
+            ..
+        } => sweep::merge(&shards, &csv, &summary),
+        Command::Sweep {
+            action: None,
+            file,
+            shard,
+            csv,
+            summary,
+            quiet,
+        } => match file {
+            Some(file) => sweep::sweep(
+                &file,
+                shard.unwrap_or(crate::study::Shard::ALL),
+                csv.as_deref(),
+                summary.as_deref(),
+                quiet,
+            ),
+            None => Exit::BadInput,
+        },
         Command::Show { file, svg, dot } => show::show(&file, svg.as_deref(), dot.as_deref()),
     };
     exit.into()
