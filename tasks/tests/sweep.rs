@@ -87,6 +87,7 @@ fn a_thousand_trials_give_the_same_csv_and_summary_on_one_and_two_workers_and_in
                 .arg(dir.join(format!("shard{k}.json")))
                 .current_dir(env!("CARGO_MANIFEST_DIR"))
                 .env("DEFT_WORKERS", "1")
+                .stdout(std::process::Stdio::null())
                 .spawn()
                 .expect("deft starts")
         })
