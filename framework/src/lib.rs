@@ -36,6 +36,7 @@ pub mod store;
 pub mod testing;
 pub mod time;
 pub mod trace;
+pub mod trace_sink;
 
 pub use axes::{Axis, AxisSet, N_AXES};
 pub use combinators::{
@@ -51,7 +52,7 @@ pub use events::{
     ForceAboveForm, ForceSource, ForceSourceForm, NodeDone, NodeFailed, Stale, StaleForm,
 };
 pub use harness::{Harness, Step, run_detector};
-pub use metrics::{Metrics, PhaseEntry};
+pub use metrics::{Metrics, MetricsMeter, PhaseEntry};
 pub use needs::Needs;
 pub use node::{Node, Status, TickContext, TickLog};
 pub use percepts::{
@@ -67,3 +68,4 @@ pub use safety::{Limit, LimitsForm, SafetyLimits, SafetyMonitor, SafetyStop};
 pub use sample::{SampleRate, SampledChannel, Stamped};
 pub use time::{Nanos, hertz_to_period, nanos_to_seconds, seconds_to_nanos};
 pub use trace::{Trace, TraceRow};
+pub use trace_sink::{NoSink, Tee, TraceSink};

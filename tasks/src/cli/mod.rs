@@ -13,6 +13,7 @@ mod reproduce;
 mod run;
 mod show;
 mod summary;
+mod sweep;
 mod test;
 
 pub use crate::format::number;
@@ -28,16 +29,24 @@ use crate::sweep::SeedRange;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Exit {
     /// Everything succeeded.
-    Ok = 0,
+    Ok,
     /// A task failed or an expectation or thesis band was not met.
-    Failed = 1,
+    Failed,
     /// Bad input: a malformed or impossible file, an unknown name, a bad argument.
-    BadInput = 2,
+    BadInput,
+    /// A signal stopped the run (its number): exit status 128 + the number, 130 for
+    /// SIGINT, as a shell reports a process the signal killed.
+    Signal(i32),
 }
 
 impl From<Exit> for ExitCode {
     fn from(e: Exit) -> ExitCode {
-        ExitCode::from(e as u8)
+        ExitCode::from(match e {
+            Exit::Ok => 0,
+            Exit::Failed => 1,
+            Exit::BadInput => 2,
+            Exit::Signal(n) => u8::try_from(128 + n.clamp(0, 127)).unwrap_or(255),
+        })
     }
 }
 
@@ -65,6 +74,10 @@ enum Command {
         /// Use this seed instead of the scenario's.
         #[arg(long)]
         seed: Option<u64>,
+        /// Run for this long instead of the scenario's duration, seconds of simulated
+        /// time (a long run: memory does not grow with it).
+        #[arg(long, value_name = "SECONDS")]
+        duration: Option<f64>,
     },
     /// Validate a task, scenario or analysis file and say what it found.
     Check {
@@ -134,6 +147,30 @@ enum Command {
         #[command(subcommand)]
         analysis: analyze::Analysis,
     },
+    /// Run a sweep file (`*.sweep.ron`): many trials of one scenario, seeds and numbers
+    /// varied, on every core; one CSV row per trial and a summary per group (see the
+    /// Sweeps section of `deft list`). `deft sweep merge` combines shards.
+    #[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+    Sweep {
+        #[command(subcommand)]
+        action: Option<sweep::SweepAction>,
+        /// The sweep file.
+        #[arg(required = true)]
+        file: Option<PathBuf>,
+        /// Run only the K-th of N deterministic slices of the trials (`--shard 2/4`);
+        /// `deft sweep merge` puts the slices back together.
+        #[arg(long, value_name = "K/N")]
+        shard: Option<crate::study::Shard>,
+        /// The CSV to write (default: the sweep's name, `.csv`).
+        #[arg(long, value_name = "FILE")]
+        csv: Option<PathBuf>,
+        /// The summary JSON to write (default: the sweep's name, `.summary.json`).
+        #[arg(long, value_name = "FILE")]
+        summary: Option<PathBuf>,
+        /// No progress bar.
+        #[arg(long)]
+        quiet: bool,
+    },
     /// Draw a task's tree (a task file, or a scenario's task): an indented text tree,
     /// or an SVG or Graphviz dot file.
     Show {
@@ -168,7 +205,8 @@ pub fn main() -> ExitCode {
             trace,
             json,
             seed,
-        } => run::run(&scenario, trace.as_deref(), json, seed),
+            duration,
+        } => run::run(&scenario, trace.as_deref(), json, seed, duration),
         Command::Check { file, plant } => check::check(&file, plant.as_deref()),
         Command::Test { paths } => test::test(&paths),
         Command::List => list::list(),
@@ -187,6 +225,32 @@ pub fn main() -> ExitCode {
         }
         Command::Report { paths, out } => report::report(&paths, &out),
         Command::Analyze { analysis } => analyze::analyze(analysis),
+        Command::Sweep {
+            action:
+                Some(sweep::SweepAction::Merge {
+                    shards,
+                    csv,
+                    summary,
+                }),
+            ..
+        } => sweep::merge(&shards, &csv, &summary),
+        Command::Sweep {
+            action: None,
+            file,
+            shard,
+            csv,
+            summary,
+            quiet,
+        } => match file {
+            Some(file) => sweep::sweep(
+                &file,
+                shard.unwrap_or(crate::study::Shard::ALL),
+                csv.as_deref(),
+                summary.as_deref(),
+                quiet,
+            ),
+            None => Exit::BadInput,
+        },
         Command::Show { file, svg, dot } => show::show(&file, svg.as_deref(), dot.as_deref()),
     };
     exit.into()
