@@ -280,4 +280,12 @@ fn a_fault_on_what_the_plant_lacks_is_refused_with_the_reason() {
     let err = check(FaultAction::Disturbance(nalgebra::Vector3::x())).unwrap_err();
     assert!(err.contains("takes no disturbance"), "{err}");
     assert_eq!(check(FaultAction::DeadAxis(Axis::Vx)), Ok(()));
+    // The delay line holds 4096 control periods (10 ms here): 40.96 s, not more.
+    let latency = |s: u64| FaultAction::Latency {
+        sensor: SensorKind::FingerForce,
+        extra_ns: s * 10 * MS,
+    };
+    assert_eq!(check(latency(4096)), Ok(()));
+    let err = check(latency(4097)).unwrap_err();
+    assert!(err.contains("more than 4096 control periods"), "{err}");
 }

@@ -273,6 +273,17 @@ fn regression_a_plant_ticked_every_20_s_runs_in_bounded_time() {
     assert!(verdict.findings.is_empty(), "{:?}", verdict.findings);
 }
 
+/// Found by the long fuzz run (case 125328 of seed 4166): a finger rig whose stress-rate
+/// skin was 5e-324 m thick rang at 7e8 Hz on its foam, and its skin model, stepped at a
+/// hundred sub-steps per period, took 200 s for one run. Now a located error at the plant.
+#[test]
+fn regression_a_skin_too_thin_for_its_foam_is_a_located_error_not_a_hang() {
+    let text = "Scenario(\n    name: \"s\",\n    plant: FingerRig(fingertip: StressRateTip, strips: Strips(skin_density: 1e-9, skin_thickness: 5e-324)),\n    task: Task(name: \"t\", root: Measure(what: GraspForce, into: \"f\")),\n    duration: 1.0,\n)";
+    let err = load_scenario_text("thin-skin", text).expect_err("refused");
+    assert!(err.contains("skin resonance"), "{err}");
+    assert!(err.contains("case.scenario.ron:3:"), "{err}");
+}
+
 /// The harness catches a panic inside a case and reports its message, rather than
 /// dying or passing it (the detector the invariants rest on can fail).
 #[test]

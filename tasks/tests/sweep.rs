@@ -240,3 +240,65 @@ fn bad_sweep_files_are_located_errors_with_exit_2() {
     assert_eq!(code, 2);
     assert!(stderr.contains("not a shard"), "{stderr}");
 }
+
+/// A sweep varies a scenario's fault settings like any number it writes: the grasp's
+/// final force spreads ever wider as the noise on the force sensor it servoes grows.
+#[test]
+fn a_sweep_varies_a_fault_setting_by_its_path() {
+    let dir = scratch("fault");
+    let library = Path::new(env!("CARGO_MANIFEST_DIR")).join("library");
+    std::fs::copy(
+        library.join("reach_and_grasp.task.ron"),
+        dir.join("reach_and_grasp.task.ron"),
+    )
+    .unwrap();
+    let scenario = std::fs::read_to_string(library.join("reach_and_grasp.scenario.ron"))
+        .unwrap()
+        .replacen(
+            "    seed: 1,\n",
+            "    seed: 1,\n    faults: [Noise(sensor: FingerForce, sd: 0.05)],\n",
+            1,
+        );
+    std::fs::write(dir.join("s.scenario.ron"), scenario).unwrap();
+    let sweep = dir.join("noise.sweep.ron");
+    std::fs::write(
+        &sweep,
+        r#"Sweep(
+    name: "noise",
+    scenario: "s.scenario.ron",
+    seeds: Seeds(first: 1, last: 6),
+    vary: [Grid(path: "faults[0].sd", values: [0.01, 0.3])],
+)"#,
+    )
+    .unwrap();
+    let summary = dir.join("noise.json");
+    let csv = dir.join("noise.csv");
+    let (code, stdout, stderr) = deft(
+        &[
+            "sweep",
+            sweep.to_str().unwrap(),
+            "--quiet",
+            "--csv",
+            csv.to_str().unwrap(),
+            "--summary",
+            summary.to_str().unwrap(),
+        ],
+        "2",
+    );
+    assert_eq!(code, 0, "{stdout}\n{stderr}");
+    let json: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(&summary).unwrap()).unwrap();
+    let spread = |g: &serde_json::Value| {
+        let columns = g["columns"].as_array().unwrap();
+        let c = columns
+            .iter()
+            .find(|c| c["column"] == "final_grasp_force_n")
+            .unwrap();
+        c["sd"].as_f64().unwrap()
+    };
+    let groups = json["groups"].as_array().unwrap();
+    assert_eq!(groups.len(), 2);
+    // 0.01 N of noise leaves the 2.2 N grasp within a few mN; 0.3 N spreads it by tens.
+    assert!(spread(&groups[0]) < 0.01, "{}", spread(&groups[0]));
+    assert!(spread(&groups[1]) > 0.03, "{}", spread(&groups[1]));
+}

@@ -16,7 +16,7 @@ pub use form::{
     DeadAxisForm, DisturbanceForm, DropoutForm, FaultSpec, GripperStallForm, LatencyForm,
     MAX_EXTRA_LATENCY_S, NanSamplesForm, NoiseForm, SaturatedAxisForm, SpikesForm, StuckForm,
 };
-pub use plant::FaultyPlant;
+pub use plant::{FaultyPlant, MAX_DELAY_TICKS};
 
 use crate::axes::Axis;
 use crate::percepts::SensorKind;
@@ -143,6 +143,16 @@ impl Fault {
                     "plant `{}` does not actuate `{}`",
                     spec.name,
                     axis.name()
+                ))
+            }
+            FaultAction::Latency { extra_ns, .. }
+                if extra_ns.div_ceil(spec.control_period_ns.max(1)) > MAX_DELAY_TICKS as u64 =>
+            {
+                Err(format!(
+                    "an extra latency of {} s is more than {MAX_DELAY_TICKS} control periods of plant `{}` ({} s each): the delay line holds no more",
+                    crate::time::nanos_to_seconds(extra_ns),
+                    spec.name,
+                    crate::time::nanos_to_seconds(spec.control_period_ns)
                 ))
             }
             FaultAction::Disturbance(_) if !plant.accepts_disturbance() => Err(format!(

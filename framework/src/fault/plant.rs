@@ -11,6 +11,12 @@ use crate::percepts::channel::{self, Op};
 use crate::plant::{GroundTruth, Plant, PlantSpec};
 use crate::time::Nanos;
 
+/// Most control periods a `Latency` fault may delay a sample by: its delay line holds a
+/// snapshot of the percepts per period (about 1.3 kB each), so 4096 is some 5 MB. At
+/// 100 Hz that is 41 s; at the finger rig's 3 kHz, 1.4 s. A longer fault is refused when
+/// the scenario is loaded ([`super::Fault::check`]).
+pub const MAX_DELAY_TICKS: usize = 4096;
+
 /// Stream tag of the faults' random numbers, so they never share a sequence with the
 /// plant's noise seeded from the same run seed.
 const FAULT_STREAM: u64 = 0xFA17_0000_0000_0000;
@@ -49,8 +55,10 @@ impl FaultyPlant {
                 _ => None,
             })
             .max();
-        let history =
-            longest_ns.map_or(0, |ns| (ns.div_ceil(period_ns) as usize).saturating_add(1));
+        // Capped for an unchecked fault (a loaded scenario's are checked against it).
+        let history = longest_ns.map_or(0, |ns| {
+            (ns.div_ceil(period_ns) as usize).min(MAX_DELAY_TICKS) + 1
+        });
         FaultyPlant {
             inner,
             held: vec![None; faults.len()],

@@ -112,6 +112,12 @@ pub const BUTTERWORTH2_NOISE_BANDWIDTH: f64 =
 /// holds its frequency within 0.1 % there).
 const MAX_SKIN_STEP_PERIODS: f64 = 1.0 / 100.0;
 
+/// Highest skin resonance on the foam accepted, Hz: the skin is stepped at 100 sub-steps
+/// per period, so its resonance bounds the work per simulated second (the default skin
+/// rings at a few hundred Hz; a skin 5e-324 m thick, found by the fuzzer, rang at 1e160
+/// Hz and its first step never ended).
+pub const MAX_SKIN_HZ: f64 = 100_000.0;
+
 /// Why a stress-rate sensor could not be built.
 #[derive(Clone, Copy, Debug, PartialEq, Error)]
 pub enum StressRateConfigError {
@@ -147,6 +153,11 @@ pub enum StressRateConfigError {
         "stress-rate low-pass corner {0} Hz is above the {MAX_CORNER_HZ} Hz the model supports"
     )]
     CornerTooHigh(f64),
+    /// The skin's resonance on the foam is above what the model steps.
+    #[error(
+        "stress-rate skin resonance {0:.3e} Hz is above the {MAX_SKIN_HZ} Hz the model supports: the skin is too thin or too light for its foam"
+    )]
+    SkinResonanceTooHigh(f64),
     /// The sample period is zero.
     #[error("stress-rate sample period must be positive")]
     ZeroSamplePeriod,
@@ -479,6 +490,10 @@ impl StressRateSensorConfig {
             return Err(StressRateConfigError::CornerTooHigh(
                 self.low_pass_corner_hz,
             ));
+        }
+        let skin_hz = self.skin_rate_rad_s() / std::f64::consts::TAU;
+        if !(skin_hz <= MAX_SKIN_HZ) {
+            return Err(StressRateConfigError::SkinResonanceTooHigh(skin_hz));
         }
         if self.rate.period_ns == 0 {
             return Err(StressRateConfigError::ZeroSamplePeriod);
