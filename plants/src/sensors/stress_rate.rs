@@ -492,7 +492,7 @@ impl StressRateSensorConfig {
             ));
         }
         let skin_hz = self.skin_rate_rad_s() / std::f64::consts::TAU;
-        if !(skin_hz <= MAX_SKIN_HZ) {
+        if skin_hz.is_nan() || skin_hz > MAX_SKIN_HZ {
             return Err(StressRateConfigError::SkinResonanceTooHigh(skin_hz));
         }
         if self.rate.period_ns == 0 {
