@@ -120,10 +120,15 @@ impl<'a> Runner<'a> {
         config: RunConfig,
         limits: SafetyLimits,
     ) -> Self {
+        let trace = Self::whole_run_trace(&*plant, &*root, config);
+        Self::start(plant, root, config, limits, trace, None)
+    }
+
+    /// A trace with room for every row of a run of `config` (a row per control tick).
+    fn whole_run_trace(plant: &dyn Plant, root: &dyn Node, config: RunConfig) -> Trace {
         let period_ns = plant.spec().control_period_ns.max(1);
         let ticks = config.duration_ns.div_ceil(period_ns) as usize + 1;
-        let trace = Trace::with_capacity(root.phase_names(), ticks);
-        Self::start(plant, root, config, limits, trace, None)
+        Trace::with_capacity(root.phase_names(), ticks)
     }
 
     /// A run that keeps no rows: each row goes to `sink` the moment it is recorded
@@ -149,9 +154,7 @@ impl<'a> Runner<'a> {
         limits: SafetyLimits,
         sink: &'a mut dyn TraceSink,
     ) -> Self {
-        let period_ns = plant.spec().control_period_ns.max(1);
-        let ticks = config.duration_ns.div_ceil(period_ns) as usize + 1;
-        let trace = Trace::with_capacity(root.phase_names(), ticks);
+        let trace = Self::whole_run_trace(&*plant, &*root, config);
         Self::start(plant, root, config, limits, trace, Some(sink))
     }
 

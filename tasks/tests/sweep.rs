@@ -136,41 +136,41 @@ fn a_thousand_trials_give_the_same_csv_and_summary_on_one_and_two_workers_and_in
     assert!(stderr.contains("trial 2 is in no shard"), "{stderr}");
 }
 
+/// Runs `sweep` on two workers into `dir`; what it printed and its summary.
+fn summary_of(sweep: &str, dir: &Path) -> (String, serde_json::Value) {
+    let (csv, summary) = (dir.join("s.csv"), dir.join("s.json"));
+    let args = [
+        "sweep",
+        sweep,
+        "--quiet",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--summary",
+    ];
+    let (code, stdout, stderr) = deft(&[&args[..], &[summary.to_str().unwrap()]].concat(), "2");
+    assert_eq!(code, 0, "{stdout}\n{stderr}");
+    let json = serde_json::from_slice(&std::fs::read(&summary).unwrap()).unwrap();
+    (stdout, json)
+}
+
+/// The statistic `stat` of a summary group's column `name`.
+fn column(group: &serde_json::Value, name: &str, stat: &str) -> f64 {
+    let columns = group["columns"].as_array().unwrap();
+    let c = columns.iter().find(|c| c["column"] == name).unwrap();
+    c[stat].as_f64().unwrap()
+}
+
 #[test]
 fn the_summary_has_a_group_per_grid_point_with_rates_and_spreads() {
-    let dir = scratch("grid");
-    let csv = dir.join("g.csv");
-    let summary = dir.join("g.json");
-    let (code, stdout, stderr) = deft(
-        &[
-            "sweep",
-            "library/sweeps/grasp_mass_grid.sweep.ron",
-            "--quiet",
-            "--csv",
-            csv.to_str().unwrap(),
-            "--summary",
-            summary.to_str().unwrap(),
-        ],
-        "2",
-    );
-    assert_eq!(code, 0, "{stderr}");
+    let (stdout, json) = summary_of("library/sweeps/grasp_mass_grid.sweep.ron", &scratch("grid"));
     assert!(
         stdout.contains("group      plant.object.mass=0.2: 20 trials"),
         "{stdout}"
     );
-    let json: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(&summary).unwrap()).unwrap();
     assert_eq!(json["trials"], 60);
     let groups = json["groups"].as_array().unwrap();
     assert_eq!(groups.len(), 3);
-    let force = |g: &serde_json::Value| {
-        let columns = g["columns"].as_array().unwrap();
-        let c = columns
-            .iter()
-            .find(|c| c["column"] == "peak_object_force_n")
-            .unwrap();
-        c["median"].as_f64().unwrap()
-    };
+    let force = |g| column(g, "peak_object_force_n", "median");
     // Lifting a heavier box takes more force: the grid value reaches the physics.
     assert!(force(&groups[0]) < force(&groups[1]) && force(&groups[1]) < force(&groups[2]));
     for g in groups {
@@ -271,31 +271,8 @@ fn a_sweep_varies_a_fault_setting_by_its_path() {
 )"#,
     )
     .unwrap();
-    let summary = dir.join("noise.json");
-    let csv = dir.join("noise.csv");
-    let (code, stdout, stderr) = deft(
-        &[
-            "sweep",
-            sweep.to_str().unwrap(),
-            "--quiet",
-            "--csv",
-            csv.to_str().unwrap(),
-            "--summary",
-            summary.to_str().unwrap(),
-        ],
-        "2",
-    );
-    assert_eq!(code, 0, "{stdout}\n{stderr}");
-    let json: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(&summary).unwrap()).unwrap();
-    let spread = |g: &serde_json::Value| {
-        let columns = g["columns"].as_array().unwrap();
-        let c = columns
-            .iter()
-            .find(|c| c["column"] == "final_grasp_force_n")
-            .unwrap();
-        c["sd"].as_f64().unwrap()
-    };
+    let (_, json) = summary_of(sweep.to_str().unwrap(), &dir);
+    let spread = |g| column(g, "final_grasp_force_n", "sd");
     let groups = json["groups"].as_array().unwrap();
     assert_eq!(groups.len(), 2);
     // 0.01 N of noise leaves the 2.2 N grasp within a few mN; 0.3 N spreads it by tens.
