@@ -80,10 +80,33 @@ fn library() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("library")
 }
 
-fn harness(name: &str) -> Harness {
-    let scratch = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("fuzz-{name}"));
+/// Where a harness writes its cases: in memory (`/dev/shm`) where the machine has it.
+/// Each case is a file write, and on a disk the writes of a long run (hundreds of
+/// megabytes) throttle the threads waiting for write-back: the run used 1.15 of 2 cores.
+fn scratch_root() -> PathBuf {
+    let shm = Path::new("/dev/shm");
+    if shm.is_dir() && std::fs::create_dir_all(shm.join("deft-fuzz")).is_ok() {
+        shm.join("deft-fuzz")
+    } else {
+        PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+    }
+}
+
+/// A scratch directory that is removed when the run ends.
+struct Scratch(PathBuf);
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+fn harness(name: &str) -> (Harness, Scratch) {
+    let scratch = scratch_root().join(format!("fuzz-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&scratch);
-    Harness::new(&library(), &scratch, Limits::default(), Some(PROBE)).expect("scratch library")
+    let harness = Harness::new(&library(), &scratch, Limits::default(), Some(PROBE))
+        .expect("scratch library");
+    (harness, Scratch(scratch))
 }
 
 /// What a run of many cases saw.
@@ -95,9 +118,15 @@ struct Tally {
     findings: Vec<(u64, String, Finding, Vec<u8>)>,
 }
 
-/// Checks cases `first..first + count` of `seed` on `threads` threads (case `i` on
-/// thread `i % threads`: the split does not change any case). With `progress`, each
-/// thread prints its count every million cases, so a long run shows how far it got.
+/// Cases a thread takes at once from the shared counter.
+const CHUNK: u64 = 64;
+
+/// Checks cases `first..first + count` of `seed` on `threads` threads. Threads take
+/// chunks of [`CHUNK`] cases from a shared counter as they finish the last, since cases
+/// differ in cost (even cases are generated files, which run more often than mutated
+/// ones: a fixed split by index left one of two threads idle for a third of the run);
+/// which thread runs a case does not change it. With `progress`, each thread prints its
+/// count every million cases, so a long run shows how far it got.
 fn fuzz_run(
     name: &str,
     seed: u64,
@@ -106,16 +135,20 @@ fn fuzz_run(
     progress: bool,
 ) -> Tally {
     let end = first + count;
+    let next = std::sync::atomic::AtomicU64::new(first);
     let files = fuzz::mutate::library_files(&library()).expect("library");
     let tallies: Vec<Tally> = std::thread::scope(|s| {
         let handles: Vec<_> = (0..threads)
             .map(|t| {
-                let files = &files;
+                let (files, next) = (&files, &next);
                 s.spawn(move || {
-                    let mut h = harness(&format!("{name}-{t}"));
+                    let (mut h, _scratch) = harness(&format!("{name}-{t}"));
                     let mut tally = Tally::default();
-                    let mut i = first + t;
-                    while i < end {
+                    let cases = std::iter::from_fn(|| {
+                        let start = next.fetch_add(CHUNK, std::sync::atomic::Ordering::Relaxed);
+                        (start < end).then(|| start..(start + CHUNK).min(end))
+                    });
+                    for i in cases.flatten() {
                         let case: Case = fuzz::case(seed, i, files);
                         if std::env::var_os("DEFT_FUZZ_TRACE").is_some() {
                             eprintln!("start {i} {}", case.origin);
@@ -152,7 +185,6 @@ fn fuzz_run(
                                 ));
                             }
                         }
-                        i += threads;
                     }
                     tally
                 })
@@ -268,7 +300,7 @@ fn regression_a_plant_ticked_every_20_s_runs_in_bounded_time() {
         bytes: text.as_bytes().to_vec(),
         origin: "regression".into(),
     };
-    let verdict = harness("slow-plant").check(&case).expect("scratch write");
+    let verdict = harness("slow-plant").0.check(&case).expect("scratch write");
     assert!(verdict.accepted && verdict.ran, "{verdict:?}");
     assert!(verdict.findings.is_empty(), "{:?}", verdict.findings);
 }
@@ -369,7 +401,7 @@ fn regression_a_period_too_long_for_nanoseconds_is_an_error_not_an_abort() {
 #[test]
 fn regression_a_latency_of_a_million_periods_does_not_abort_the_load() {
     let text = "Scenario(name: \"s\", plant: Integrator(finger_force_latency: 1e6), task: Task(name: \"t\", root: Release()), duration: 1.0)";
-    let mut h = harness("latency");
+    let (mut h, _scratch) = harness("latency");
     let case = Case {
         kind: fuzz::Kind::Scenario,
         dir: String::new(),
@@ -389,7 +421,7 @@ fn check_scenario_case(name: &str, text: &str) -> deft_tasks::fuzz::Verdict {
         bytes: text.as_bytes().to_vec(),
         origin: "regression".into(),
     };
-    harness(name).check(&case).unwrap()
+    harness(name).0.check(&case).unwrap()
 }
 
 /// Found by the fuzzer (generated case 38308 of the CI seed): an integrator tool

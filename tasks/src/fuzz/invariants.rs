@@ -16,10 +16,11 @@ use std::hash::{DefaultHasher, Hash, Hasher};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::{Path, PathBuf};
 use std::sync::Once;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use deft_framework::{FailReason, Outcome, Plant};
 
+use super::cpu_time::thread_cpu_time;
 use super::{Case, Kind};
 use crate::registry::PlantChoice;
 
@@ -66,9 +67,9 @@ pub struct Verdict {
 /// Bounds a case must stay within.
 #[derive(Clone, Copy, Debug)]
 pub struct Limits {
-    /// Longest a load may take.
+    /// Longest a load may take, in the thread's processor time.
     pub load: Duration,
-    /// Longest a run may take.
+    /// Longest a run may take, in the thread's processor time.
     pub run: Duration,
     /// Most control ticks an accepted scenario is run for.
     pub ticks: u64,
@@ -228,7 +229,8 @@ impl Harness {
         verdict
     }
 
-    /// Runs one stage of a case under the panic catcher, the clock and the memory probe.
+    /// Runs one stage of a case under the panic catcher, the thread's processor clock
+    /// and the memory probe.
     fn stage<R>(
         &self,
         stage: &'static str,
@@ -239,9 +241,9 @@ impl Harness {
         if let Some(m) = &self.memory {
             (m.reset)();
         }
-        let started = Instant::now();
+        let started = thread_cpu_time();
         let result = guarded(f);
-        let elapsed = started.elapsed();
+        let elapsed = thread_cpu_time().saturating_sub(started);
         if elapsed > limit {
             verdict.findings.push(Finding::Slow {
                 stage,

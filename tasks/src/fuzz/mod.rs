@@ -10,7 +10,9 @@
 //!   deep nesting, huge strings, invalid UTF-8).
 //! * [`invariants`]: what must hold for every case: loading never panics and takes
 //!   under a second, and every accepted scenario (and node test) runs a few hundred ticks
-//!   without a panic and without a non-finite command reaching the plant.
+//!   without a panic and without a non-finite command reaching the plant. Its time
+//!   limits are the thread's processor time ([`cpu_time`]), so a busy machine fails no
+//!   case.
 //!
 //! Cases come from a seeded [`rand_chacha::ChaCha8Rng`] rather than `proptest`: a
 //! case is a pure function of `(seed, index)` ([`case`]), so a CI run is deterministic,
@@ -19,6 +21,7 @@
 //! is done by hand: each crash found becomes a named regression test holding its
 //! minimal input.
 
+pub mod cpu_time;
 pub mod generate;
 pub mod invariants;
 pub mod mutate;
