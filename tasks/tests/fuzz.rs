@@ -316,6 +316,39 @@ fn regression_a_skin_too_thin_for_its_foam_is_a_located_error_not_a_hang() {
     assert!(err.contains("case.scenario.ron:3:"), "{err}");
 }
 
+/// Found by the long fuzz run (case 80656 of seed 4166): a task whose two stored-value
+/// names were 137,632 and 134,878 characters long. Loading it suggested the one for the
+/// other ("did you mean"), an edit distance over 1.8e10 character pairs: 205 s. Names
+/// longer than any deft knows are no longer compared.
+#[test]
+fn regression_stored_value_names_of_135_000_characters_load_in_under_a_second() {
+    let (a, b) = ("x".repeat(137_632), "x".repeat(134_878));
+    let text = format!(
+        r#"Task(name: "approach", root: Serial([Measure(what: ToolYaw, into: "{a}"), LineYaw(from: "lift", to: "{b}", into: "approach"), Timeout(seconds: 45.0, node: LineYaw(from: "lift", to: "approach", into: "x"))]))"#
+    );
+    let case = Case {
+        kind: fuzz::Kind::Task,
+        dir: String::new(),
+        bytes: text.into_bytes(),
+        origin: "regression".into(),
+    };
+    let verdict = harness("long-names").0.check(&case).expect("scratch write");
+    assert!(!verdict.accepted, "{verdict:?}");
+    assert!(verdict.findings.is_empty(), "{:?}", verdict.findings);
+}
+
+/// Found by the long fuzz run (case 443397 of seed 4166): the incipient-slip scenario
+/// with its stage started at y = -1e308 m. The task's position error overflowed and the
+/// runner stopped a non-finite command. A start beyond the stage's travel is now a
+/// located error.
+#[test]
+fn regression_a_stage_started_beyond_its_travel_is_a_located_error() {
+    let text = "Scenario(\n    name: \"s\",\n    plant: FingerRig(start: (0.0015, -1e308)),\n    task: Task(name: \"t\", root: Release()),\n    duration: 1.0,\n)";
+    let err = load_scenario_text("stage-start", text).expect_err("refused");
+    assert!(err.contains("within the stage's travel"), "{err}");
+    assert!(err.contains("case.scenario.ron:3:"), "{err}");
+}
+
 /// The harness catches a panic inside a case and reports its message, rather than
 /// dying or passing it (the detector the invariants rest on can fail).
 #[test]

@@ -44,7 +44,9 @@ deft_framework::form! {
         /// What the fingertip meets: `Free`, `Plate(...)`, `Slide(...)`, `Pin(...)` or
         /// `HeldBox(...)`.
         fixture: FixtureForm = FixtureForm::Free,
-        /// Stage position at time 0, m.
+        /// Stage position at time 0, m (each coordinate within the stage's ±1 m
+        /// travel).
+        #[check(within_travel)]
         start: (f64, f64) = (0.0, 0.0),
         /// Stage speed limit, m/s.
         #[check(positive)]
@@ -95,6 +97,26 @@ deft_framework::form_value!(
     FingertipChoice => "StressRateTip | TactileTip",
     DriveChoice => "Smooth | Geared",
 );
+
+/// How far the stage travels from its origin along each axis, m. The rig is a bench
+/// stage whose fixtures sit millimetres from the origin; the bound refuses a start such
+/// as 1e308 m (found by the fuzzer), from which a task's position error overflows into
+/// a non-finite command.
+const TRAVEL_M: f64 = 1.0;
+
+/// `#[check(within_travel)]`: both coordinates within ±[`TRAVEL_M`] (a non-finite one
+/// is left to the finiteness check).
+fn within_travel(name: &'static str, p: &(f64, f64)) -> Result<(), FormError> {
+    match [p.0, p.1]
+        .into_iter()
+        .find(|x| x.is_finite() && x.abs() > TRAVEL_M)
+    {
+        Some(x) => Err(FormError::new(format!(
+            "`{name}` must be within the stage's travel of ±{TRAVEL_M} m, got {x}"
+        ))),
+        None => Ok(()),
+    }
+}
 
 impl FingerRigForm {
     /// The rig's configuration. Every parameter the file does not set keeps

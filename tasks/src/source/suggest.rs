@@ -7,6 +7,12 @@ const MAX_SUGGESTIONS: usize = 3;
 /// near the name that was found.
 const MAX_LISTED: usize = 12;
 
+/// The longest name, in characters, [`nearest`] compares: the edit distance takes time
+/// proportional to the product of the two lengths, and two stored-value names of 135,000
+/// characters each (found by the fuzzer) took 200 s to compare. No name deft knows is
+/// that long, nor is a misspelling of one.
+const MAX_COMPARED_LEN: usize = 256;
+
 /// The candidates closest to `found`, best first.
 ///
 /// A candidate is close when its edit distance to `found` ([`strsim::osa_distance`]: Damerau–Levenshtein,
@@ -14,8 +20,11 @@ const MAX_LISTED: usize = 12;
 /// swaps of two adjacent characters each cost 1), compared case-insensitively,
 /// is at most `max(2, len / 3)` where `len` is the number of characters of
 /// `found`. Results are sorted by distance, then by name, without duplicates,
-/// and there are at most 3 of them.
+/// and there are at most 3 of them. Names longer than 256 characters are never near.
 pub fn nearest<'a>(found: &str, candidates: &[&'a str]) -> Vec<&'a str> {
+    if found.chars().count() > MAX_COMPARED_LEN {
+        return Vec::new();
+    }
     let found = found.to_lowercase();
     let found_len = found.chars().count();
     let threshold = (found_len / 3).max(2);
@@ -111,6 +120,16 @@ mod tests {
         // 12 letters: threshold 4.
         assert_eq!(nearest("abcdefghijkl", &["abcdefghWXYZ"]), ["abcdefghWXYZ"]);
         assert!(nearest("abcdefghijkl", &["abcdefgVWXYZ"]).is_empty());
+    }
+
+    #[test]
+    fn names_too_long_to_be_misspellings_are_not_compared() {
+        let long = "x".repeat(MAX_COMPARED_LEN + 1);
+        let other = format!("{long}y");
+        assert!(nearest(&long, &[&other]).is_empty());
+        // At the limit they still are.
+        let at_limit = "x".repeat(MAX_COMPARED_LEN);
+        assert_eq!(nearest(&at_limit, &[&long]), [long.as_str()]);
     }
 
     #[test]
