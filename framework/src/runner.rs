@@ -21,6 +21,15 @@ pub struct RunConfig {
     pub seed: u64,
 }
 
+impl RunConfig {
+    /// The most rows a run records at a control period of `control_period_ns`: one per
+    /// tick, the tick at time 0 included (room sized at start-up for the whole run).
+    pub fn max_ticks(&self, control_period_ns: Nanos) -> usize {
+        let ticks = self.duration_ns.div_ceil(control_period_ns.max(1));
+        usize::try_from(ticks.saturating_add(1)).unwrap_or(usize::MAX)
+    }
+}
+
 /// Why a run failed.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub enum FailReason {
@@ -126,8 +135,7 @@ impl<'a> Runner<'a> {
 
     /// A trace with room for every row of a run of `config` (a row per control tick).
     fn whole_run_trace(plant: &dyn Plant, root: &dyn Node, config: RunConfig) -> Trace {
-        let period_ns = plant.spec().control_period_ns.max(1);
-        let ticks = config.duration_ns.div_ceil(period_ns) as usize + 1;
+        let ticks = config.max_ticks(plant.spec().control_period_ns);
         Trace::with_capacity(root.phase_names(), ticks)
     }
 

@@ -31,7 +31,7 @@ fn trials_per_s(trials: u64, workers: usize) -> f64 {
     // after it is set, in `run`.
     unsafe { std::env::set_var(WORKERS_VAR, workers.to_string()) };
     let started = Instant::now();
-    let table = run(&plan, Shard::ALL, || {}).expect("the sweep runs");
+    let table = run(&plan, Shard::ALL, || false, || {}).expect("the sweep runs");
     assert_eq!(table.rows.len() as u64, trials);
     trials as f64 / started.elapsed().as_secs_f64()
 }
@@ -77,7 +77,7 @@ fn main() {
         // Best of three: the machine is shared.
         let mut best = 0.0f64;
         for _ in 0..3 {
-            let r = run_with(&mut scenario, None, Rows::AsNeeded, None, &|| false);
+            let r = run_with(&mut scenario, None, Rows::Streamed, &[], None, &|| false);
             best = best.max(r.metrics.end_time_s / r.wall_time_s);
         }
         let name = path.strip_prefix(library()).unwrap().display().to_string();

@@ -11,9 +11,7 @@ use deft_framework::{
 use serde::Serialize;
 
 use crate::format::number;
-use crate::measure::localization::{self, Window};
-use crate::measure::signals::{self, Channel};
-use crate::measure::{slip, stiffness, time_s};
+use crate::measure::meter::MetricMeter;
 use crate::scenario::LoadedScenario;
 use crate::spec::{BandSpec, Expectation, MetricSpec};
 
@@ -87,6 +85,9 @@ pub struct RunReport {
     pub expectations: Vec<ExpectationResult>,
     /// The thesis rows it reproduces.
     pub thesis_rows: Vec<ThesisRow>,
+    /// The values of the metrics asked for besides the scenario's (`run_with`'s `also`),
+    /// in their order.
+    pub also: Vec<f64>,
     /// The task's stored values at the end, by name (`None`: never stored).
     pub stored: Vec<(String, Option<StoredValue>)>,
     /// Wall-clock time of the run, s.
@@ -109,21 +110,23 @@ impl RunReport {
 /// Runs a loaded scenario (with `seed` instead of the file's, if given), keeping every
 /// row of its trace in memory (for reports and plots).
 pub fn run(scenario: &mut LoadedScenario, seed: Option<u64>) -> RunReport {
-    run_with(scenario, seed, Rows::All, None, &|| false)
+    run_with(scenario, seed, Rows::All, &[], None, &|| false)
 }
 
-/// Which rows a run keeps in memory.
+/// Whether a run keeps its rows in memory. Either way, the outcome, [`Metrics`] and
+/// every metric of the scenario's expectations and thesis rows are measured as the run
+/// goes ([`MetricMeter`]), so they are the same.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Rows {
     /// Every row (the report's figures and the tests read them).
     All,
-    /// Only if a metric of the scenario needs the trace's rows ([`needs_rows`]): the
-    /// outcome, [`Metrics`] and the expectations on them are measured as the run goes,
-    /// and the run's memory does not grow with its length.
-    AsNeeded,
+    /// None: each row goes to the sink (a trace file) and the meters, and the run's
+    /// memory does not grow with its length.
+    Streamed,
 }
 
-/// Runs a loaded scenario, handing every row to `sink` (a trace file) as it is
+/// Runs a loaded scenario, measuring also the metrics `also` (into
+/// [`RunReport::also`]), handing every row to `sink` (a trace file) as it is
 /// recorded, and asking `stop` before each tick whether to end the run early: then, or
 /// if the plant or the task panics, the outcome is [`Outcome::Interrupted`] and the
 /// report covers the ticks run until then (the panic's message goes to stderr as
@@ -132,6 +135,7 @@ pub fn run_with(
     scenario: &mut LoadedScenario,
     seed: Option<u64>,
     rows: Rows,
+    also: &[MetricSpec],
     sink: Option<&mut dyn TraceSink>,
     stop: &dyn Fn() -> bool,
 ) -> RunReport {
@@ -141,17 +145,19 @@ pub fn run_with(
     let plant_name = scenario.plant.spec().name;
     let started = Instant::now();
     let limits = scenario.spec.limits.over(scenario.plant.spec().safety);
-    let keep = rows == Rows::All || needs_rows(&scenario.spec);
+    let config = RunConfig { duration_ns, seed };
+    let ticks = config.max_ticks(scenario.plant.spec().control_period_ns);
     let mut meter = MetricsMeter::default();
+    let mut meters = ScenarioMeters::new(&scenario.spec, also, ticks);
     let mut no_sink = NoSink;
     let file: &mut dyn TraceSink = match sink {
         Some(sink) => sink,
         None => &mut no_sink,
     };
-    let mut tee = Tee(&mut meter, file);
-    let config = RunConfig { duration_ns, seed };
+    let mut to_file = Tee(&mut meters, file);
+    let mut tee = Tee(&mut meter, &mut to_file);
     let (plant, root) = (scenario.plant.as_mut(), scenario.root.as_mut());
-    let mut runner = if keep {
+    let mut runner = if rows == Rows::All {
         Runner::keeping_rows_with_sink(plant, root, config, limits, &mut tee)
     } else {
         Runner::streaming(plant, root, config, limits, &mut tee)
@@ -170,65 +176,62 @@ pub fn run_with(
     let trace = runner.into_trace();
     let wall_time_s = started.elapsed().as_secs_f64();
     let metrics = meter.finish(&trace);
+    let values = meters.values(&metrics);
     report(
         scenario,
         seed,
         plant_name,
-        outcome,
-        trace,
-        metrics,
-        wall_time_s,
+        Run {
+            outcome,
+            trace,
+            metrics,
+            wall_time_s,
+        },
+        values,
     )
 }
 
-/// Whether a metric of the scenario (in its expectations or thesis rows) is measured
-/// from the trace's rows rather than from [`Metrics`].
-pub fn needs_rows(spec: &crate::spec::ScenarioSpec) -> bool {
-    let from_rows = |m: &MetricSpec| !from_metrics(m);
-    spec.expect.iter().any(|e| match e {
-        Expectation::Metric(s) => from_rows(&s.metric),
-        _ => false,
-    }) || spec.reproduces.iter().any(|r| from_rows(&r.metric))
-}
-
-/// Whether a metric is one of [`Metrics`] (or a ratio of two), measured as the run goes.
-fn from_metrics(m: &MetricSpec) -> bool {
-    match m {
-        MetricSpec::EndTime
-        | MetricSpec::PhaseEntered(_)
-        | MetricSpec::PeakObjectForce
-        | MetricSpec::PeakObjectTorque
-        | MetricSpec::PeakGraspForce
-        | MetricSpec::FinalGraspForce
-        | MetricSpec::ObjectLift
-        | MetricSpec::FinalObjectYaw => true,
-        MetricSpec::Ratio(a, b) => from_metrics(a) && from_metrics(b),
-        _ => false,
-    }
-}
-
-/// Judges a finished run: its expectations and thesis rows.
-fn report(
-    scenario: &LoadedScenario,
-    seed: u64,
-    plant_name: &'static str,
+/// What a run produced, before it is judged.
+struct Run {
     outcome: Outcome,
     trace: Trace,
     metrics: Metrics,
     wall_time_s: f64,
+}
+
+/// Judges a finished run: its expectations and thesis rows; `values` are its metrics'
+/// values in [`ScenarioMeters`]' order.
+fn report(
+    scenario: &LoadedScenario,
+    seed: u64,
+    plant_name: &'static str,
+    run: Run,
+    mut values: impl Iterator<Item = f64>,
 ) -> RunReport {
+    let Run {
+        outcome,
+        trace,
+        metrics,
+        wall_time_s,
+    } = run;
     let expectations = scenario
         .spec
         .expect
         .iter()
-        .map(|e| judge(e, outcome, &metrics, &trace))
+        .map(|e| {
+            let value = match e {
+                Expectation::Metric(_) => values.next().unwrap_or(f64::NAN),
+                _ => f64::NAN,
+            };
+            judge(e, outcome, &metrics, value)
+        })
         .collect();
     let thesis_rows = scenario
         .spec
         .reproduces
         .iter()
         .map(|row| {
-            let measured = metric(&row.metric, &metrics, &trace);
+            let measured = values.next().unwrap_or(f64::NAN);
             ThesisRow {
                 figure: row.figure.clone(),
                 scenario: scenario.spec.name.clone(),
@@ -251,107 +254,51 @@ fn report(
         metrics,
         expectations,
         thesis_rows,
+        also: values.collect(),
         stored: scenario.root.stored(),
         wall_time_s,
     }
 }
 
-/// The value of a metric (NaN if the run did not produce it).
-pub fn metric(m: &MetricSpec, metrics: &Metrics, trace: &Trace) -> f64 {
-    let rows = trace.rows();
-    match m {
-        MetricSpec::EndTime => metrics.end_time_s,
-        MetricSpec::PhaseEntered(name) => metrics.phase_entered_s(name).unwrap_or(f64::NAN),
-        MetricSpec::PeakObjectForce => metrics.peak_object_force_n,
-        MetricSpec::PeakObjectTorque => metrics.peak_object_torque_nm,
-        MetricSpec::PeakGraspForce => metrics.peak_grasp_force_n,
-        MetricSpec::FinalGraspForce => metrics.final_grasp_force_n,
-        MetricSpec::ObjectLift => metrics.object_lift_m,
-        MetricSpec::FinalObjectYaw => metrics.final_object_yaw_deg,
-        MetricSpec::TrueForceAtEvent(e) => signals::true_force_at_event(rows, e.kind()),
-        MetricSpec::PeakTrueForce => signals::contact_peak(rows, Channel::TrueForce),
-        MetricSpec::FreeMotionPeak(w) => signals::free_motion_peak(rows, w.channel, w.settle),
-        MetricSpec::FreeMotionRms(w) => signals::free_motion_rms(rows, w.channel, w.settle),
-        MetricSpec::RestRms(w) => signals::rest_rms(rows, w.channel, w.until),
-        MetricSpec::ContactPeak(c) => signals::contact_peak(rows, *c),
-        MetricSpec::SignalToNoise(w) => signals::signal_to_noise(rows, w.channel, w.settle),
-        MetricSpec::SaturatedFraction(s) => {
-            signals::saturated_fraction(rows, s.channel, s.level, s.settle)
-        }
-        MetricSpec::SlipLead(s) => {
-            slip::best_lead_s(rows, &trace.phase_names, &s.after_phase, s.threshold)
-        }
-        MetricSpec::StripPeak(s) => {
-            let strips: Vec<usize> = s.strips.iter().map(|&i| usize::from(i)).collect();
-            slip::strip_peak_v(rows, &trace.phase_names, &s.after_phase, &strips)
-        }
-        MetricSpec::LocalizationError(s) => {
-            let window = Window {
-                after_s: s.after,
-                min_force_n: s.min_force,
-            };
-            localization::error_m(rows, s.method, s.statistic, window)
-        }
-        MetricSpec::ProbeLoop(s) => stiffness::probe_loop(rows, s.quantity, s.after),
-        MetricSpec::PeakEnvironmentForce(w) => peak_after(window(rows, trace, w), w.after, |r| {
-            r.truth.environment_force_n.norm()
-        }),
-        MetricSpec::PeakObjectYaw(w) => peak_after(window(rows, trace, w), w.after, |r| {
-            r.truth.object_pose_in_base.map_or(f64::NAN, abs_yaw_deg)
-        }),
-        MetricSpec::ObjectYawAtPhase(name) => phase_entry(rows, trace, name)
-            .and_then(|i| rows[i].truth.object_pose_in_base)
-            .map_or(f64::NAN, abs_yaw_deg),
-        MetricSpec::Ratio(a, b) => metric(a, metrics, trace) / metric(b, metrics, trace),
+/// The meters of a scenario's metrics, fed every row as the run goes: one per metric
+/// expectation, then one per thesis row, then one per metric asked for besides.
+struct ScenarioMeters(Vec<MetricMeter>);
+
+impl ScenarioMeters {
+    /// Meters for `spec`'s metrics and `also` in a run of at most `ticks` rows.
+    fn new(spec: &crate::spec::ScenarioSpec, also: &[MetricSpec], ticks: usize) -> Self {
+        let expected = spec.expect.iter().filter_map(|e| match e {
+            Expectation::Metric(s) => Some(&s.metric),
+            _ => None,
+        });
+        let rows = spec.reproduces.iter().map(|r| &r.metric);
+        ScenarioMeters(
+            expected
+                .chain(rows)
+                .chain(also)
+                .map(|m| MetricMeter::new(m, ticks))
+                .collect(),
+        )
+    }
+
+    /// The values, in the meters' order, once the run has ended.
+    fn values(mut self, metrics: &Metrics) -> std::vec::IntoIter<f64> {
+        self.0.iter_mut().for_each(MetricMeter::finish);
+        let values: Vec<f64> = self.0.iter().map(|m| m.value(metrics)).collect();
+        values.into_iter()
     }
 }
 
-/// |Yaw| of an object pose about base z, degrees.
-fn abs_yaw_deg(pose: nalgebra::Isometry3<f64>) -> f64 {
-    pose.rotation.euler_angles().2.to_degrees().abs()
+impl TraceSink for ScenarioMeters {
+    fn record(&mut self, trace: &Trace, row: &deft_framework::TraceRow) {
+        for meter in &mut self.0 {
+            meter.record(trace, row);
+        }
+    }
 }
 
-/// The rows from the window's `from_phase` first being entered (the first row for "")
-/// to just before `until_phase` is (the last row for ""). A named phase never entered
-/// leaves the window empty at the start, open at the end.
-fn window<'a>(
-    rows: &'a [deft_framework::TraceRow],
-    trace: &Trace,
-    w: &crate::spec::PeakAfterSpec,
-) -> &'a [deft_framework::TraceRow] {
-    let start = match w.from_phase.as_str() {
-        "" => 0,
-        name => phase_entry(rows, trace, name).unwrap_or(rows.len()),
-    };
-    let end = match w.until_phase.as_str() {
-        "" => rows.len(),
-        name => phase_entry(rows, trace, name).unwrap_or(rows.len()),
-    };
-    &rows[start..end.max(start)]
-}
-
-/// The first row of phase `name` (`None` if the run never entered it).
-fn phase_entry(rows: &[deft_framework::TraceRow], trace: &Trace, name: &str) -> Option<usize> {
-    let index = trace.phase_names.iter().position(|n| n == name)?;
-    rows.iter()
-        .position(|r| r.phase.map(usize::from) == Some(index))
-}
-
-/// The largest finite `value` of the rows from `after_s` on (NaN if none).
-fn peak_after(
-    rows: &[deft_framework::TraceRow],
-    after_s: f64,
-    value: impl Fn(&deft_framework::TraceRow) -> f64,
-) -> f64 {
-    rows.iter()
-        .filter(|r| time_s(r) >= after_s)
-        .map(value)
-        .filter(|v| v.is_finite())
-        .reduce(f64::max)
-        .unwrap_or(f64::NAN)
-}
-
-fn judge(e: &Expectation, outcome: Outcome, m: &Metrics, trace: &Trace) -> ExpectationResult {
+/// Judges one expectation; `value` is its metric's value for a metric expectation.
+fn judge(e: &Expectation, outcome: Outcome, m: &Metrics, value: f64) -> ExpectationResult {
     let band = |expectation: String, value: f64, unit: &str, band: BandSpec| ExpectationResult {
         expectation,
         measured: format!("{} {unit}", number(value)).trim_end().to_owned(),
@@ -410,11 +357,6 @@ fn judge(e: &Expectation, outcome: Outcome, m: &Metrics, trace: &Trace) -> Expec
             "m",
             BandSpec::AtLeast(*x),
         ),
-        Expectation::Metric(s) => band(
-            format!("{:?} in {}", s.metric, s.band),
-            metric(&s.metric, m, trace),
-            "",
-            s.band,
-        ),
+        Expectation::Metric(s) => band(format!("{:?} in {}", s.metric, s.band), value, "", s.band),
     }
 }

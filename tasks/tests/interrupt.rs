@@ -133,3 +133,51 @@ fn sigint_leaves_a_json_lines_trace_whose_every_line_parses() {
     }
     assert_eq!(rows, ticks_in_summary(&run.stdout));
 }
+
+/// A sweep stopped by SIGINT writes the trials that finished: a CSV of whole rows, none
+/// of them an interrupted trial, a summary marked `"interrupted": true`, and exit 130.
+#[test]
+fn sigint_during_a_sweep_writes_the_finished_trials_and_exits_130() {
+    let dir = scratch("sweep");
+    let (csv, summary) = (dir.join("partial.csv"), dir.join("partial.json"));
+    let _ = std::fs::remove_file(&csv);
+    let child = Command::new(env!("CARGO_BIN_EXE_deft"))
+        .args([
+            "sweep",
+            "library/sweeps/grasp_friction.sweep.ron",
+            "--quiet",
+        ])
+        .args(["--csv", csv.to_str().unwrap()])
+        .args(["--summary", summary.to_str().unwrap()])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .env("DEFT_WORKERS", "2")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("deft starts");
+    // The 1,000 trials take tens of seconds; after two, some have finished.
+    std::thread::sleep(Duration::from_secs(2));
+    let sent = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .expect("kill runs");
+    assert!(sent.success());
+    let out = child.wait_with_output().expect("deft ends");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(130), "{stdout}");
+    assert!(stdout.contains("interrupted by SIGINT after"), "{stdout}");
+    // Every row whole (the parser checks each has every column).
+    let table = deft_tasks::study::Table::parse_csv(&std::fs::read_to_string(&csv).unwrap())
+        .expect("the partial CSV reads as a sweep's");
+    let rows = &table.rows;
+    assert!(!rows.is_empty() && rows.len() < 1000, "{} rows", rows.len());
+    assert!(rows.iter().all(|r| r.outcome != "interrupted"));
+    assert!(
+        rows.windows(2).all(|w| w[0].trial < w[1].trial),
+        "trials in order, each once"
+    );
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&summary).unwrap()).unwrap();
+    assert_eq!(json["interrupted"], serde_json::Value::Bool(true));
+    assert_eq!(json["trials"].as_u64(), Some(rows.len() as u64));
+}

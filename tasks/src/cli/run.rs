@@ -73,7 +73,7 @@ pub fn run(
     interrupt::install();
     let stop = || interrupt::received().is_some();
     let sink = file.as_mut().map(|f| f as &mut dyn TraceSink);
-    let report = evaluate::run_with(&mut scenario, seed, Rows::AsNeeded, sink, &stop);
+    let report = evaluate::run_with(&mut scenario, seed, Rows::Streamed, &[], sink, &stop);
     if let (Some(t), Some(file)) = (trace, file)
         && let Err(e) = file.finish(&report.trace)
     {

@@ -72,7 +72,9 @@ pub fn sweep(
         .progress_chars("=> "),
     );
     bar.set_message(plan.spec.name.clone());
-    let table = study::run(&plan, shard, || bar.inc(1));
+    crate::interrupt::install();
+    let stop = || crate::interrupt::received().is_some();
+    let table = study::run(&plan, shard, stop, || bar.inc(1));
     bar.finish_and_clear();
     let table = match table {
         Ok(t) => t,
@@ -93,7 +95,19 @@ pub fn sweep(
         table.rows.len(),
         plan.trials()
     );
-    write_outputs(&table, &csv, &summary)
+    let interrupted = crate::interrupt::received();
+    if let Some(signal) = interrupted {
+        outln!(
+            "interrupted by {} after {} of {trials} trials: the CSV and summary hold the \
+             trials that finished",
+            crate::interrupt::name(signal),
+            table.rows.len()
+        );
+    }
+    match write_outputs(&table, &csv, &summary, interrupted.is_some()) {
+        Exit::Ok => interrupted.map_or(Exit::Ok, Exit::Signal),
+        exit => exit,
+    }
 }
 
 /// Merges shards' CSV files into the whole sweep's CSV and summary.
@@ -123,14 +137,18 @@ pub fn merge(shards: &[PathBuf], csv: &Path, summary: &Path) -> Exit {
         shards.len(),
         table.rows.len()
     );
-    write_outputs(&table, csv, summary)
+    write_outputs(&table, csv, summary, false)
 }
 
-/// Prints the summary of `table` and writes its CSV and summary JSON.
-fn write_outputs(table: &Table, csv: &Path, summary: &Path) -> Exit {
+/// Prints the summary of `table` and writes its CSV and summary JSON (`interrupted`:
+/// a signal stopped the sweep, and the table holds only the trials that finished).
+fn write_outputs(table: &Table, csv: &Path, summary: &Path, interrupted: bool) -> Exit {
     let groups = summarise(table);
     super::output::out(&summary_text(&groups));
-    let json = serde_json::json!({ "trials": table.rows.len(), "groups": groups });
+    let mut json = serde_json::json!({ "trials": table.rows.len(), "groups": groups });
+    if interrupted {
+        json["interrupted"] = serde_json::Value::Bool(true);
+    }
     let written = std::fs::write(csv, table.csv())
         .map_err(|e| (csv, e))
         .and_then(|()| std::fs::write(summary, format!("{json:#}\n")).map_err(|e| (summary, e)));

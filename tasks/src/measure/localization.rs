@@ -74,30 +74,61 @@ pub fn estimate_rad(
     }
 }
 
-/// Errors of `method` along the contact surface, m, one per fresh sample in the window
-/// where the true contact exists and the method gives an estimate.
-pub fn errors_m(rows: &[TraceRow], method: Method, window: Window) -> Vec<f64> {
-    let mut out = Vec::new();
-    for row in rows.iter().filter(|r| time_s(r) >= window.after_s) {
-        let Some(truth) = row.truth.contact_point[0] else {
-            continue;
-        };
-        let radius_m = truth.surface_radius_m;
-        if let Some(theta) = estimate_rad(row, method, window.min_force_n, radius_m) {
-            out.push((theta - truth.angle_rad) * radius_m);
-        }
-    }
-    out
+/// `method`'s errors along the contact surface, gathered as the run goes: one per fresh
+/// sample in the window where the true contact exists and the method gives an estimate.
+#[derive(Clone, Copy, Debug)]
+pub struct ErrorMeter {
+    method: Method,
+    window: Window,
+    sum_sq_m2: f64,
+    peak_m: f64,
+    n: usize,
 }
 
-/// The statistic of `method`'s errors, m (NaN without estimates).
+impl ErrorMeter {
+    /// A meter of `method`'s errors in `window`.
+    pub fn new(method: Method, window: Window) -> ErrorMeter {
+        ErrorMeter {
+            method,
+            window,
+            sum_sq_m2: 0.0,
+            peak_m: 0.0,
+            n: 0,
+        }
+    }
+
+    /// Takes a row.
+    pub fn record(&mut self, row: &TraceRow) {
+        if time_s(row) < self.window.after_s {
+            return;
+        }
+        let Some(truth) = row.truth.contact_point[0] else {
+            return;
+        };
+        let radius_m = truth.surface_radius_m;
+        if let Some(theta) = estimate_rad(row, self.method, self.window.min_force_n, radius_m) {
+            let error_m = (theta - truth.angle_rad) * radius_m;
+            self.sum_sq_m2 += error_m * error_m;
+            self.peak_m = self.peak_m.max(error_m.abs());
+            self.n += 1;
+        }
+    }
+
+    /// The statistic of the errors so far, m (NaN without estimates).
+    pub fn value(&self, statistic: Statistic) -> f64 {
+        if self.n == 0 {
+            return f64::NAN;
+        }
+        match statistic {
+            Statistic::Rms => (self.sum_sq_m2 / self.n as f64).sqrt(),
+            Statistic::Peak => self.peak_m,
+        }
+    }
+}
+
+/// The statistic of `method`'s errors over whole rows, m (NaN without estimates).
 pub fn error_m(rows: &[TraceRow], method: Method, statistic: Statistic, window: Window) -> f64 {
-    let e = errors_m(rows, method, window);
-    if e.is_empty() {
-        return f64::NAN;
-    }
-    match statistic {
-        Statistic::Rms => (e.iter().map(|x| x * x).sum::<f64>() / e.len() as f64).sqrt(),
-        Statistic::Peak => e.iter().fold(0.0, |m: f64, x| m.max(x.abs())),
-    }
+    let mut meter = ErrorMeter::new(method, window);
+    rows.iter().for_each(|r| meter.record(r));
+    meter.value(statistic)
 }

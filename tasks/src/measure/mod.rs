@@ -3,9 +3,11 @@
 //! incipient-slip lead times, and localisation errors of the array algorithms and ICS;
 //! and for §5, the force–displacement loop of a probe on a held object.
 //! Each works on what the run recorded (percepts and ground truth per tick), so the
-//! numbers come out of the simulation, not out of the metric.
+//! numbers come out of the simulation, not out of the metric; each is measured as the
+//! run goes, row by row ([`meter`]), so judging a run needs none of its rows kept.
 
 pub mod localization;
+pub mod meter;
 pub mod signals;
 pub mod slip;
 pub mod stiffness;

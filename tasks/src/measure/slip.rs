@@ -1,6 +1,7 @@
 //! Incipient slip (Fig 2.15): how long before gross slip each stress-rate strip spoke.
 
 use deft_framework::TraceRow;
+use nalgebra::Vector3;
 
 use super::time_s;
 
@@ -9,54 +10,127 @@ use super::time_s;
 /// partial-slip creep of a held contact.
 pub const GROSS_SLIP_M: f64 = 1e-4;
 
-/// Rows from the first tick of phase `after_phase` on (all rows if it is empty).
-fn window<'a>(rows: &'a [TraceRow], phase_names: &[String], after_phase: &str) -> &'a [TraceRow] {
-    if after_phase.is_empty() {
-        return rows;
-    }
-    let index = phase_names.iter().position(|p| p == after_phase);
-    let start = rows
-        .iter()
-        .position(|r| r.phase.map(usize::from) == index && index.is_some())
-        .unwrap_or(rows.len());
-    &rows[start..]
+/// The slip window's measurements, taken as the run goes: from the first tick of a
+/// phase (or the first tick of the run), the time of gross slip, the time each
+/// stress-rate strip first exceeded a threshold, and each strip's peak |output|.
+#[derive(Clone, Debug)]
+pub struct SlipMeter {
+    after_phase: String,
+    threshold_v: f64,
+    /// Whether the window has opened.
+    open: bool,
+    /// Where the object was at the window's first row (`None` before it, or if that
+    /// row had no object: then there is no gross slip).
+    start: Option<Option<Vector3<f64>>>,
+    slip_s: Option<f64>,
+    first_over_s: [Option<f64>; 4],
+    peak_v: [f64; 4],
 }
 
-/// Time of gross slip in the window: the first row whose object has moved more than
-/// [`GROSS_SLIP_M`] from its position at the window's start.
-pub fn gross_slip_s(rows: &[TraceRow], phase_names: &[String], after_phase: &str) -> Option<f64> {
-    let rows = window(rows, phase_names, after_phase);
-    let start = rows.first()?.truth.object_pose_in_base?.translation.vector;
-    rows.iter()
-        .find(|r| {
-            r.truth
-                .object_pose_in_base
-                .is_some_and(|p| (p.translation.vector - start).norm() > GROSS_SLIP_M)
+impl SlipMeter {
+    /// A meter of the window from phase `after_phase` (from the run's start if empty),
+    /// with strips counted as speaking above `threshold_v`.
+    pub fn new(after_phase: &str, threshold_v: f64) -> SlipMeter {
+        SlipMeter {
+            after_phase: after_phase.to_owned(),
+            threshold_v,
+            open: false,
+            start: None,
+            slip_s: None,
+            first_over_s: [None; 4],
+            peak_v: [0.0; 4],
+        }
+    }
+
+    /// Takes a row; `phase_names` are the trace's.
+    pub fn record(&mut self, phase_names: &[String], r: &TraceRow) {
+        if !self.open {
+            self.open = self.after_phase.is_empty()
+                || phase_names
+                    .iter()
+                    .position(|p| *p == self.after_phase)
+                    .is_some_and(|index| r.phase.map(usize::from) == Some(index));
+            if !self.open {
+                return;
+            }
+        }
+        let t = time_s(r);
+        let position = r.truth.object_pose_in_base.map(|p| p.translation.vector);
+        let start = *self.start.get_or_insert(position);
+        if self.slip_s.is_none()
+            && let (Some(start), Some(now)) = (start, position)
+            && (now - start).norm() > GROSS_SLIP_M
+        {
+            self.slip_s = Some(t);
+        }
+        if let Some(s) = r.percepts.fingers[0].stress_rate_v {
+            for (strip, v) in s.value.iter().enumerate().take(4) {
+                if self.first_over_s[strip].is_none() && v.abs() > self.threshold_v {
+                    self.first_over_s[strip] = Some(t);
+                }
+                self.peak_v[strip] = self.peak_v[strip].max(v.abs());
+            }
+        }
+    }
+
+    /// Time of gross slip: the first row whose object has moved more than
+    /// [`GROSS_SLIP_M`] from its position at the window's start.
+    pub fn gross_slip_s(&self) -> Option<f64> {
+        self.slip_s
+    }
+
+    /// Per strip: how long before gross slip it first exceeded the threshold (negative
+    /// if after; NaN if never, or if there was no gross slip).
+    pub fn strip_leads_s(&self) -> [f64; 4] {
+        self.first_over_s.map(|first| match (first, self.slip_s) {
+            (Some(spoke), Some(slipped)) => slipped - spoke,
+            _ => f64::NAN,
         })
-        .map(time_s)
+    }
+
+    /// The longest lead any strip gave, s (NaN if none spoke before the slip).
+    pub fn best_lead_s(&self) -> f64 {
+        self.strip_leads_s()
+            .into_iter()
+            .filter(|l| l.is_finite())
+            .fold(f64::NAN, f64::max)
+    }
+
+    /// Peak |output| of the given strips in the window, V (0 without samples).
+    pub fn strip_peak_v(&self, strips: &[usize]) -> f64 {
+        strips
+            .iter()
+            .filter_map(|&i| self.peak_v.get(i).copied())
+            .fold(0.0, f64::max)
+    }
+}
+
+/// The meter fed whole rows.
+fn over_rows(
+    rows: &[TraceRow],
+    phase_names: &[String],
+    after_phase: &str,
+    threshold_v: f64,
+) -> SlipMeter {
+    let mut meter = SlipMeter::new(after_phase, threshold_v);
+    rows.iter().for_each(|r| meter.record(phase_names, r));
+    meter
+}
+
+/// Time of gross slip in the window from phase `after_phase` ([`SlipMeter::gross_slip_s`]).
+pub fn gross_slip_s(rows: &[TraceRow], phase_names: &[String], after_phase: &str) -> Option<f64> {
+    over_rows(rows, phase_names, after_phase, f64::INFINITY).gross_slip_s()
 }
 
 /// Per strip: how long before gross slip it first exceeded `threshold_v` in the window
-/// (negative if after; NaN if never, or if there was no gross slip).
+/// ([`SlipMeter::strip_leads_s`]).
 pub fn strip_leads_s(
     rows: &[TraceRow],
     phase_names: &[String],
     after_phase: &str,
     threshold_v: f64,
 ) -> [f64; 4] {
-    let slip = gross_slip_s(rows, phase_names, after_phase);
-    let rows = window(rows, phase_names, after_phase);
-    std::array::from_fn(|strip| {
-        let first = rows.iter().find(|r| {
-            r.percepts.fingers[0]
-                .stress_rate_v
-                .is_some_and(|s| s.value[strip].abs() > threshold_v)
-        });
-        match (first, slip) {
-            (Some(r), Some(t)) => t - time_s(r),
-            _ => f64::NAN,
-        }
-    })
+    over_rows(rows, phase_names, after_phase, threshold_v).strip_leads_s()
 }
 
 /// The longest lead any strip gave, s (NaN if none spoke before the slip).
@@ -66,10 +140,7 @@ pub fn best_lead_s(
     after_phase: &str,
     threshold_v: f64,
 ) -> f64 {
-    strip_leads_s(rows, phase_names, after_phase, threshold_v)
-        .into_iter()
-        .filter(|l| l.is_finite())
-        .fold(f64::NAN, f64::max)
+    over_rows(rows, phase_names, after_phase, threshold_v).best_lead_s()
 }
 
 /// Peak |output| of the given strips in the window, V (the strips out of contact must
@@ -80,13 +151,5 @@ pub fn strip_peak_v(
     after_phase: &str,
     strips: &[usize],
 ) -> f64 {
-    window(rows, phase_names, after_phase)
-        .iter()
-        .filter_map(|r| r.percepts.fingers[0].stress_rate_v)
-        .flat_map(|s| {
-            strips
-                .iter()
-                .filter_map(move |&i| s.value.get(i).map(|v| v.abs()))
-        })
-        .fold(0.0, f64::max)
+    over_rows(rows, phase_names, after_phase, f64::INFINITY).strip_peak_v(strips)
 }

@@ -36,37 +36,89 @@ pub enum LoopQuantity {
 
 deft_framework::form_value!(LoopQuantity => "Stiffness | DeadBandStiffness | Friction");
 
+/// One probe reading: the compact record of a row that [`ProbeRecorder`] keeps.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ProbeReading {
+    /// The row's time, s.
+    pub time_s: f64,
+    /// The probe's force on the object in the base frame, N.
+    pub force_n: Vector3<f64>,
+    /// The object's true position in the base frame, m (`None`: no object pose).
+    pub object_position_m: Option<Vector3<f64>>,
+}
+
+/// The probe readings of a run, kept as it goes: the one metric kept per tick, since
+/// the loop's axis and its sweep from +F to −F are known only at the end. A reading is
+/// 7 numbers (56 bytes) where a trace row is over a kilobyte, and only rows with a probe
+/// reading are kept: the §5.3.2 probe experiment lasts seconds. Like the trace's rows,
+/// the readings live in a buffer sized at the start for the whole run: recording never
+/// allocates, and readings beyond it (a run longer than it was sized for) are dropped.
+#[derive(Clone, Debug)]
+pub struct ProbeRecorder {
+    readings: Vec<ProbeReading>,
+}
+
+impl ProbeRecorder {
+    /// A recorder with room for `ticks` readings (so that recording allocates nothing
+    /// for a run of at most that many ticks).
+    pub fn with_capacity(ticks: usize) -> ProbeRecorder {
+        ProbeRecorder {
+            readings: Vec::with_capacity(ticks),
+        }
+    }
+
+    /// Takes a row (kept if it has a probe reading).
+    pub fn record(&mut self, r: &TraceRow) {
+        if let Some(force_n) = r.truth.probe_force_n
+            && self.readings.len() < self.readings.capacity()
+        {
+            self.readings.push(ProbeReading {
+                time_s: time_s(r),
+                force_n,
+                object_position_m: r.truth.object_pose_in_base.map(|p| p.translation.vector),
+            });
+        }
+    }
+
+    /// The loop's quantity from the readings after `after_s`; NaN when the run has no
+    /// probe or the probe never swept from +F to −F.
+    pub fn probe_loop(&self, quantity: LoopQuantity, after_s: f64) -> f64 {
+        fit_loop(&loop_samples(&self.readings, after_s)).map_or(f64::NAN, |fit| match quantity {
+            LoopQuantity::Stiffness => fit.stiffness_n_m,
+            LoopQuantity::DeadBandStiffness => fit.dead_band_stiffness_n_m,
+            LoopQuantity::Friction => fit.friction_n,
+        })
+    }
+}
+
 /// The probe's axis in the base frame: the line of the largest probe force, pointing
 /// the way the probe first pushed (so the first reversal is at the largest force).
-fn probe_axis(rows: &[TraceRow]) -> Option<Vector3<f64>> {
-    let readings = || {
-        rows.iter()
-            .filter_map(|r| r.truth.probe_force_n)
+fn probe_axis(readings: &[ProbeReading]) -> Option<Vector3<f64>> {
+    let forces = || {
+        readings
+            .iter()
+            .map(|r| r.force_n)
             .filter(|f| f.iter().all(|x| x.is_finite()))
     };
-    let peak = readings().max_by(|a, b| a.norm().total_cmp(&b.norm()))?;
+    let peak = forces().max_by(|a, b| a.norm().total_cmp(&b.norm()))?;
     if peak.norm() == 0.0 {
         return None;
     }
     let line = peak.normalize();
-    let first = readings().find(|f| f.dot(&line).abs() > 0.2 * peak.norm())?;
+    let first = forces().find(|f| f.dot(&line).abs() > 0.2 * peak.norm())?;
     Some(line * first.dot(&line).signum())
 }
 
-/// (displacement, force) along the probe's axis for every row after `after_s` that has
-/// a probe reading and an object pose.
-fn loop_samples(rows: &[TraceRow], after_s: f64) -> Vec<(f64, f64)> {
-    let Some(axis) = probe_axis(rows) else {
+/// (displacement, force) along the probe's axis for every reading after `after_s` that
+/// has an object pose.
+fn loop_samples(readings: &[ProbeReading], after_s: f64) -> Vec<(f64, f64)> {
+    let Some(axis) = probe_axis(readings) else {
         return Vec::new();
     };
-    let mut samples: Vec<(f64, f64)> = rows
+    let mut samples: Vec<(f64, f64)> = readings
         .iter()
-        .filter(|r| time_s(r) >= after_s)
-        .filter_map(|r| {
-            let f = r.truth.probe_force_n?;
-            let p = r.truth.object_pose_in_base?.translation.vector;
-            Some((p.dot(&axis), f.dot(&axis)))
-        })
+        .filter(|r| r.time_s >= after_s)
+        .filter_map(|r| Some((r.object_position_m?.dot(&axis), r.force_n.dot(&axis))))
         .filter(|(d, f)| d.is_finite() && f.is_finite())
         .collect();
     if let Some(&(d0, _)) = samples.first() {
@@ -176,14 +228,12 @@ pub fn fit_loop(samples: &[(f64, f64)]) -> Option<LoopFit> {
     })
 }
 
-/// The loop's quantity from the run's probe readings after `after_s`; NaN when the run
-/// has no probe or the probe never swept from +F to −F.
+/// The loop's quantity from the probe readings of whole rows after `after_s`
+/// ([`ProbeRecorder::probe_loop`]).
 pub fn probe_loop(rows: &[TraceRow], quantity: LoopQuantity, after_s: f64) -> f64 {
-    fit_loop(&loop_samples(rows, after_s)).map_or(f64::NAN, |fit| match quantity {
-        LoopQuantity::Stiffness => fit.stiffness_n_m,
-        LoopQuantity::DeadBandStiffness => fit.dead_band_stiffness_n_m,
-        LoopQuantity::Friction => fit.friction_n,
-    })
+    let mut recorder = ProbeRecorder::with_capacity(rows.len());
+    rows.iter().for_each(|r| recorder.record(r));
+    recorder.probe_loop(quantity, after_s)
 }
 
 #[cfg(test)]

@@ -23,7 +23,7 @@ pub use summary::{GroupSummary, Spread, summarise, text as summary_text};
 pub use table::{Table, TrialRow};
 pub use vary::{NumberSpot, PathError, find_number, parse_path};
 
-use crate::evaluate::{self, Rows, metric};
+use crate::evaluate::{self, Rows};
 use crate::parallel::map_in_order;
 use crate::scenario::load_scenario_source;
 
@@ -78,17 +78,29 @@ fn measured_columns(plan: &SweepPlan, thesis: &[String]) -> Vec<String> {
         .collect()
 }
 
-/// Runs one trial: the scenario with the trial's values written in, at its seed.
-fn run_trial(plan: &SweepPlan, trial: &Trial) -> Result<(TrialRow, Vec<String>), String> {
+/// Runs one trial: the scenario with the trial's values written in, at its seed;
+/// `None` if `stop` said to stop before or during it.
+fn run_trial(
+    plan: &SweepPlan,
+    trial: &Trial,
+    stop: fn() -> bool,
+) -> Result<Option<TrialRow>, String> {
+    if stop() {
+        return Ok(None);
+    }
     let mut scenario =
         load_scenario_source(plan.scenario_text(trial)).map_err(|d| d.to_string())?;
     let report = evaluate::run_with(
         &mut scenario,
         Some(trial.seed),
-        Rows::AsNeeded,
+        Rows::Streamed,
+        &plan.spec.report,
         None,
-        &|| false,
+        &stop,
     );
+    if report.outcome == deft_framework::Outcome::Interrupted && stop() {
+        return Ok(None);
+    }
     let m = &report.metrics;
     let mut numbers = trial.values.clone();
     numbers.extend([
@@ -101,48 +113,49 @@ fn run_trial(plan: &SweepPlan, trial: &Trial) -> Result<(TrialRow, Vec<String>),
         m.final_object_yaw_deg,
     ]);
     numbers.extend(report.thesis_rows.iter().map(|r| r.measured));
-    let thesis = (report.thesis_rows.iter())
+    numbers.extend(&report.also);
+    Ok(Some(TrialRow {
+        trial: trial.index,
+        seed: trial.seed,
+        group: plan.group_label(trial),
+        outcome: report.outcome.to_string(),
+        passed: report.passed(),
+        numbers,
+    }))
+}
+
+/// The names of the scenario's thesis rows ("figure quantity"), from trial 0's file (a
+/// sweep varies numbers, never which rows a scenario has).
+fn thesis_names(plan: &SweepPlan) -> Result<Vec<String>, String> {
+    let scenario =
+        load_scenario_source(plan.scenario_text(&plan.trial(0))).map_err(|d| d.to_string())?;
+    Ok((scenario.spec.reproduces.iter())
         .map(|r| format!("{} {}", r.figure, r.quantity))
-        .collect();
-    // The sweep's own metrics need the rows when they are not from `Metrics`.
-    for spec in &plan.spec.report {
-        numbers.push(metric(spec, m, &report.trace));
-    }
-    Ok((
-        TrialRow {
-            trial: trial.index,
-            seed: trial.seed,
-            group: plan.group_label(trial),
-            outcome: report.outcome.to_string(),
-            passed: report.passed(),
-            numbers,
-        },
-        thesis,
-    ))
+        .collect())
 }
 
 /// Runs the trials of `shard` on every core (`DEFT_WORKERS` of them), calling `done`
-/// once per finished trial, and gives their table in trial order.
-pub fn run(plan: &SweepPlan, shard: Shard, done: impl FnMut()) -> Result<Table, String> {
+/// once per finished trial, and gives their table in trial order. Once `stop` says so
+/// (a signal), no trial starts and those running end; the table then holds the trials
+/// that finished, fewer than the shard's.
+pub fn run(
+    plan: &SweepPlan,
+    shard: Shard,
+    stop: fn() -> bool,
+    done: impl FnMut(),
+) -> Result<Table, String> {
     let trials: Vec<u64> = (0..plan.trials()).filter(|&t| shard.holds(t)).collect();
     let shared = std::sync::Arc::new(plan.clone());
     let results = map_in_order(
         trials,
-        move |index| run_trial(&shared, &shared.trial(index)),
+        move |index| run_trial(&shared, &shared.trial(index), stop),
         done,
     );
     let mut rows = Vec::with_capacity(results.len());
-    let mut thesis = None;
     for result in results {
-        let (row, names) = result?;
-        thesis.get_or_insert(names);
-        rows.push(row);
+        rows.extend(result?);
     }
-    // A shard with no trial still has the whole sweep's columns.
-    let thesis = match thesis {
-        Some(t) => t,
-        None => run_trial(plan, &plan.trial(0))?.1,
-    };
+    let thesis = thesis_names(plan)?;
     Ok(Table {
         varied: plan.spec.vary.iter().map(|v| v.path().to_owned()).collect(),
         measured: measured_columns(plan, &thesis),
