@@ -15,7 +15,7 @@ use super::signals::{self, SignalMeter, Windows};
 use super::slip::SlipMeter;
 use super::stiffness::{LoopQuantity, ProbeRecorder};
 use super::time_s;
-use crate::spec::{MetricSpec, PeakAfterSpec};
+use crate::spec::{MetricSpec, PeakAfterSpec, SignalWindowSpec};
 
 /// One metric being measured.
 #[derive(Clone, Debug)]
@@ -74,6 +74,9 @@ impl MetricMeter {
             MetricMeter::Signal(Box::new(SignalMeter::new(channel, windows)), statistic)
         };
         use signals::Statistic as S;
+        let free_motion = |w: &SignalWindowSpec, statistic| {
+            signal(w.channel, Windows::settling(w.settle), statistic)
+        };
         match m {
             MetricSpec::EndTime
             | MetricSpec::PhaseEntered(_)
@@ -92,12 +95,8 @@ impl MetricMeter {
                 Windows::settling(0.0),
                 S::ContactPeak,
             ),
-            MetricSpec::FreeMotionPeak(w) => {
-                signal(w.channel, Windows::settling(w.settle), S::FreeMotionPeak)
-            }
-            MetricSpec::FreeMotionRms(w) => {
-                signal(w.channel, Windows::settling(w.settle), S::FreeMotionRms)
-            }
+            MetricSpec::FreeMotionPeak(w) => free_motion(w, S::FreeMotionPeak),
+            MetricSpec::FreeMotionRms(w) => free_motion(w, S::FreeMotionRms),
             MetricSpec::RestRms(w) => signal(
                 w.channel,
                 Windows {
@@ -107,9 +106,7 @@ impl MetricMeter {
                 S::RestRms,
             ),
             MetricSpec::ContactPeak(c) => signal(*c, Windows::settling(0.0), S::ContactPeak),
-            MetricSpec::SignalToNoise(w) => {
-                signal(w.channel, Windows::settling(w.settle), S::SignalToNoise)
-            }
+            MetricSpec::SignalToNoise(w) => free_motion(w, S::SignalToNoise),
             MetricSpec::SaturatedFraction(s) => signal(
                 s.channel,
                 Windows {
