@@ -349,6 +349,26 @@ fn regression_a_stage_started_beyond_its_travel_is_a_located_error() {
     assert!(err.contains("case.scenario.ron:3:"), "{err}");
 }
 
+/// Found by the long fuzz run (cases 643420 and 662364 of seed 4166): node tests of
+/// 200,000 and 450,000 ticks held 380 MB and 840 MB, each tick's record carrying the
+/// percepts it saw. Records now leave them out (a trace plays the script again).
+#[test]
+fn regression_a_node_test_of_450_000_ticks_stays_within_the_memory_bound() {
+    let text = r#"NodeTest(name: "a", node: MakeTwoFingerContact(force: 340282366920938463463374607431768211456, gain: 0.005, tolerance: 18446744073709551616), period: 0.0001, duration: 45.0, seed: 3, expect: [])"#;
+    let case = Case {
+        kind: fuzz::Kind::NodeTest,
+        dir: String::new(),
+        bytes: text.as_bytes().to_vec(),
+        origin: "regression".into(),
+    };
+    let verdict = harness("long-node-test")
+        .0
+        .check(&case)
+        .expect("scratch write");
+    assert!(verdict.accepted && verdict.ran, "{verdict:?}");
+    assert!(verdict.findings.is_empty(), "{:?}", verdict.findings);
+}
+
 /// The harness catches a panic inside a case and reports its message, rather than
 /// dying or passing it (the detector the invariants rest on can fail).
 #[test]

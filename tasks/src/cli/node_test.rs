@@ -6,7 +6,10 @@ use std::path::Path;
 
 use deft_framework::{Axis, Column, nanos_to_seconds};
 
-use crate::node_test::{Failure, LoadedNodeTest, TickRecord, judge, load_node_test, run};
+use crate::node_test::{
+    Failure, LoadedNodeTest, TickRecord, judge, load_node_test, percepts_at_ticks, run,
+};
+use crate::spec::NodeTestSpec;
 
 /// A node test's result.
 pub struct NodeTestReport {
@@ -56,15 +59,20 @@ pub fn failure_line(at: &str, f: &Failure) -> String {
     format!("{at}: {when}: expected {}, got {}", f.expected, f.actual)
 }
 
-/// Writes the ticks as CSV: time, status, the command per axis, the mode, whether the
-/// event fired, and every percept column (as a scenario trace names them).
-pub fn write_trace_csv(records: &[TickRecord], mut out: impl Write) -> std::io::Result<()> {
+/// Writes the ticks of the node test `spec` as CSV: time, status, the command per axis,
+/// the mode, whether the event fired, and every percept column (as a scenario trace
+/// names them).
+pub fn write_trace_csv(
+    spec: &NodeTestSpec,
+    records: &[TickRecord],
+    mut out: impl Write,
+) -> std::io::Result<()> {
     let mut header = vec!["t_s".to_owned(), "status".to_owned()];
     header.extend(Axis::ALL.iter().map(|a| format!("cmd_{}", a.name())));
     header.extend(["mode".to_owned(), "fired".to_owned()]);
     deft_framework::Percepts::default().columns(&mut |c: Column, _| header.push(c.to_string()));
     writeln!(out, "{}", header.join(","))?;
-    for r in records {
+    percepts_at_ticks(spec, records, |r, percepts| {
         let mut line = vec![
             format!("{}", nanos_to_seconds(r.time_ns)),
             r.status.name().to_owned(),
@@ -72,14 +80,13 @@ pub fn write_trace_csv(records: &[TickRecord], mut out: impl Write) -> std::io::
         line.extend(r.command.iter().map(|x| format!("{x}")));
         line.push(r.mode.map_or("Velocity", |m| m.name()).to_owned());
         line.push(if r.fired { "1" } else { "0" }.to_owned());
-        r.percepts.columns(&mut |_, x| {
+        percepts.columns(&mut |_, x| {
             line.push(if x.is_finite() {
                 format!("{x}")
             } else {
                 String::new()
             })
         });
-        writeln!(out, "{}", line.join(","))?;
-    }
-    Ok(())
+        writeln!(out, "{}", line.join(","))
+    })
 }

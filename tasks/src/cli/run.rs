@@ -99,16 +99,20 @@ pub fn run(
 /// Runs one node test, prints each expectation's result, and writes its tick-by-tick
 /// trace (CSV) if asked.
 fn run_node_test(path: &Path, trace: Option<&Path>) -> Exit {
-    let report = match super::node_test::load_and_evaluate(path) {
-        Ok(r) => r,
+    let (test, report) = match crate::node_test::load_node_test(path) {
+        Ok(mut test) => {
+            let report = super::node_test::evaluate(&mut test);
+            (test, report)
+        }
         Err(d) => {
             errln!("{d}");
             return Exit::BadInput;
         }
     };
     if let Some(t) = trace {
-        let written = File::create(t)
-            .and_then(|f| super::node_test::write_trace_csv(&report.records, BufWriter::new(f)));
+        let written = File::create(t).and_then(|f| {
+            super::node_test::write_trace_csv(&test.spec, &report.records, BufWriter::new(f))
+        });
         if let Err(e) = written {
             errln!("error: cannot write the trace to `{}`: {e}", t.display());
             return Exit::BadInput;

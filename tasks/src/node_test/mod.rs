@@ -61,8 +61,6 @@ pub struct TickRecord {
     pub fired: bool,
     /// The events the node's phase machines raised.
     pub events: EventSet,
-    /// The percepts it saw.
-    pub percepts: Percepts,
 }
 
 /// Loads a node test and checks it.
@@ -244,7 +242,10 @@ fn check_window(w: &WindowSpec, at: &[Seg], c: &mut Checker) {
     }
 }
 
-/// Runs a loaded node test: every tick from 0 to its duration.
+/// Runs a loaded node test: every tick from 0 to its duration. The records leave out
+/// the percepts each tick saw (a kilobyte and more, against a hundred bytes for the
+/// rest: a million-tick test held 1.9 GB, found by the fuzzer); [`percepts_at_ticks`]
+/// plays the script again for a trace.
 pub fn run(test: &mut LoadedNodeTest) -> Vec<TickRecord> {
     let period_ns = seconds_to_nanos(test.spec.period).unwrap_or(1).max(1);
     let end_ns = seconds_to_nanos(test.spec.duration).unwrap_or(0);
@@ -287,11 +288,25 @@ pub fn run(test: &mut LoadedNodeTest) -> Vec<TickRecord> {
             mode: effort.mode().map(|m| m.kind()),
             fired,
             events: log.events(),
-            percepts,
         });
         now_ns += period_ns;
     }
     records
+}
+
+/// Calls `each` with the percepts of each of `records`' ticks, in order: the test's
+/// script played again from the start (it is deterministic from the test's seed, so
+/// these are the percepts the ticks saw).
+pub fn percepts_at_ticks(
+    spec: &NodeTestSpec,
+    records: &[TickRecord],
+    mut each: impl FnMut(&TickRecord, &Percepts) -> std::io::Result<()>,
+) -> std::io::Result<()> {
+    let mut script = percepts::Script::new(&spec.percepts, spec.seed);
+    for r in records {
+        each(r, script.at(r.time_ns))?;
+    }
+    Ok(())
 }
 
 /// The ticks an expectation's window covers (the first at or after `at`, or every tick
