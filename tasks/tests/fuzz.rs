@@ -2,8 +2,8 @@
 //! must never panic, must load in under a second within a memory bound, and accepted
 //! scenarios must run without a non-finite command reaching the plant.
 //!
-//! The CI-sized run is `ci_run_of_100_000_cases_breaks_no_invariant` (about two
-//! minutes on two cores in the test profile). The long run is ignored by default; its
+//! The CI-sized run is `ci_run_of_100_000_cases_breaks_no_invariant` (about a minute
+//! on two cores in the test profile). The long run is ignored by default; its
 //! case count comes from `DEFT_FUZZ_CASES` (default 10 million), its first case from
 //! `DEFT_FUZZ_FIRST` (default 0, so a long run can be done in slices) and its seed from
 //! `DEFT_FUZZ_SEED`; it prints each thread's count every million cases:
@@ -367,6 +367,24 @@ fn regression_a_node_test_of_450_000_ticks_stays_within_the_memory_bound() {
         .expect("scratch write");
     assert!(verdict.accepted && verdict.ran, "{verdict:?}");
     assert!(verdict.findings.is_empty(), "{:?}", verdict.findings);
+}
+
+/// Found by the long fuzz run (cases 1401094, 1995988 and 2193058 of seed 4166): node
+/// tests of a million ticks held 320–340 MB even without percepts (a tick's record is
+/// about 330 bytes). A node test now runs at most 500,000 ticks; more is a located error.
+#[test]
+fn regression_a_node_test_of_a_million_ticks_is_a_located_error() {
+    let text = "NodeTest(\n    name: \"x\",\n    event: Done,\n    period: 0.001,\n    duration: 1000.0,\n    expect: [],\n)";
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("regression-million-ticks");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("case.test.ron");
+    std::fs::write(&path, text).unwrap();
+    let err = match deft_tasks::node_test::load_node_test(&path) {
+        Ok(_) => panic!("a million ticks loaded"),
+        Err(d) => d.to_string(),
+    };
+    assert!(err.contains("more than a node test runs (500000)"), "{err}");
+    assert!(err.contains("case.test.ron:5:"), "{err}");
 }
 
 /// The harness catches a panic inside a case and reports its message, rather than

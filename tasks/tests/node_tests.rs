@@ -215,7 +215,7 @@ fn a_node_test_too_long_to_run_is_a_located_error() {
         "long",
         "duration: 1.0,",
         "duration: 100000.0,",
-        "error: 10000000 ticks (100000 s every 0.01 s) is more than a node test runs (1000000)",
+        "error: 10000000 ticks (100000 s every 0.01 s) is more than a node test runs (500000)",
         "100000.0",
     );
 }

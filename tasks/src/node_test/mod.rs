@@ -23,8 +23,11 @@ use crate::registry::TaskVocabulary;
 use crate::source::Location;
 use crate::spec::{EventSpec, NodeExpectation, NodeTestSpec, WindowSpec};
 
-/// Most ticks a node test runs (its records are kept in memory).
-pub const MAX_TICKS: usize = 1_000_000;
+/// Most ticks a node test runs. Its records are kept in memory for the expectations'
+/// windows, about 330 bytes a tick (the events raised take 264 of them), so a test holds
+/// at most 165 MB; the fuzzer found million-tick tests holding 330 MB. A node test is a
+/// unit test: this is over eight minutes at 1 kHz.
+pub const MAX_TICKS: usize = 500_000;
 
 /// What is under test.
 pub enum Subject {
