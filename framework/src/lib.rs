@@ -56,8 +56,9 @@ pub use metrics::{Metrics, MetricsMeter, PhaseEntry};
 pub use needs::Needs;
 pub use node::{Node, Status, TickContext, TickLog};
 pub use percepts::{
-    Column, FingerPercepts, N_FINGERS, N_STRESS_STRIPS, Percepts, PlanarWrench, SensorKind,
-    SensorSet, TACTILE_COLS, TACTILE_ROWS, TactileFrame, ToolState, Wrench,
+    Column, Feature, FingerPercepts, N_CAMERAS, N_FEATURES, N_FINGERS, N_STRESS_STRIPS, Percepts,
+    PinholeCamera, PlanarWrench, SensorKind, SensorSet, StereoRig, TACTILE_COLS, TACTILE_ROWS,
+    TactileFrame, ToolState, VisionFrame, Wrench,
 };
 pub use phases::{
     Phase, PhaseForm, Phases, PhasesError, PhasesForm, Target, TargetForm, Transition,

@@ -6,7 +6,7 @@ use nalgebra::{Isometry3, Vector3};
 use crate::axes::AxisSet;
 use crate::command::{AxisVector, Command, ModeSet};
 use crate::needs::Needs;
-use crate::percepts::{Column, N_FINGERS, Percepts};
+use crate::percepts::{Column, N_FINGERS, Percepts, Wrench};
 use crate::percepts::{SensorKind, SensorSet};
 use crate::safety::SafetyLimits;
 use crate::sample::SampleRate;
@@ -104,6 +104,10 @@ pub struct GroundTruth {
     /// The object's pose as an external tracker measures it (an optical tracker's
     /// noisy view of the truth), base frame; `None` without a tracker.
     pub tracked_object_pose_in_base: Option<Isometry3<f64>>,
+    /// What the force/torque sensor the object is mounted on reads: the wrench the
+    /// object passes to its mount, base frame, about the sensor's origin, N and N·m
+    /// (the instrumented rod of §4.3.1); `None` when the object has no such mount.
+    pub mount_wrench: Option<Wrench>,
 }
 
 impl GroundTruth {
@@ -111,7 +115,8 @@ impl GroundTruth {
     /// and yaw, base frame, m and rad), the net force and torque on it (N, N·m), and per
     /// finger the true normal force, the contact centre's distance along the surface
     /// from θ = 0 (m) and the shear force (N); the surroundings' force on the object, the
-    /// probe's force and the tracked pose (x, y, yaw); NaN where there is nothing.
+    /// probe's force, the tracked pose (x, y, yaw) and the mount sensor's wrench; NaN
+    /// where there is nothing.
     pub fn columns(&self, out: &mut dyn FnMut(Column, f64)) {
         let (position, yaw) = self
             .object_pose_in_base
@@ -166,6 +171,16 @@ impl GroundTruth {
         out(Column::named("tracked_x"), tracked.x);
         out(Column::named("tracked_y"), tracked.y);
         out(Column::named("tracked_yaw"), tracked_yaw);
+        let mount = self.mount_wrench.map_or([f64::NAN; 6], |w| {
+            let (f, t) = (w.force_n, w.torque_nm);
+            [f.x, f.y, f.z, t.x, t.y, t.z]
+        });
+        let names = [
+            "mount_fx", "mount_fy", "mount_fz", "mount_tx", "mount_ty", "mount_tz",
+        ];
+        for (name, x) in names.into_iter().zip(mount) {
+            out(Column::named(name), x);
+        }
     }
 }
 
@@ -180,6 +195,7 @@ impl Default for GroundTruth {
             environment_force_n: Vector3::zeros(),
             probe_force_n: None,
             tracked_object_pose_in_base: None,
+            mount_wrench: None,
         }
     }
 }

@@ -13,6 +13,8 @@
 //!   slide, pin or box: the apparatus of the thesis's §2 and §3 sensor experiments.
 //! - [`sensors`]: sensor physics (tactile array, fingertip force/torque, stress rate,
 //!   skin accelerometer and finger force sensor).
+//! - [`zebra`]: the Zebra-Zero arm with its screw gripper, wrist sensor, stereo
+//!   cameras and the objects of chapter 4.
 
 #![warn(missing_docs)]
 
@@ -24,3 +26,4 @@ pub mod integrator;
 pub mod noise;
 pub mod rig;
 pub mod sensors;
+pub mod zebra;

@@ -11,12 +11,13 @@
 //! | `FingertipForceTorque` | each fingertip's fx and fy, N |
 //! | `StressRate` | each strip's output, V |
 //! | `Accelerometer` | each finger's skin acceleration, m/s² |
+//! | `StereoCamera` | each tracked feature's u and v in each camera, px |
 //!
 //! Orientation and torque are left alone by perturbations (a second unit would need a
 //! second size), but count for [`ChannelState::finite`].
 
 use crate::percepts::{N_FINGERS, PlanarWrench};
-use crate::percepts::{Percepts, SensorKind, TactileFrame, ToolState, Wrench};
+use crate::percepts::{Percepts, SensorKind, TactileFrame, ToolState, VisionFrame, Wrench};
 use crate::sample::Stamped;
 use crate::time::Nanos;
 
@@ -142,6 +143,15 @@ impl Components for PlanarWrench {
     }
 }
 
+impl Components for VisionFrame {
+    fn map(&mut self, f: &mut dyn FnMut(usize, f64) -> f64) {
+        self.for_each_coordinate(f);
+    }
+    fn finite(&self) -> bool {
+        VisionFrame::finite(self)
+    }
+}
+
 /// Applies `op` to one field; `other` picks the same field of another snapshot.
 fn edit<T: Components>(
     field: &mut Option<Stamped<T>>,
@@ -179,7 +189,7 @@ pub fn apply(kind: SensorKind, percepts: &mut Percepts, mut op: Op) {
     match kind {
         SensorKind::ToolPose => edit(&mut percepts.tool, op, |p| p.tool),
         SensorKind::WristForce => edit(&mut percepts.wrist, op, |p| p.wrist),
-        SensorKind::StereoCamera => {}
+        SensorKind::StereoCamera => edit(&mut percepts.vision, op, |p| p.vision),
         _ => {
             for i in 0..N_FINGERS {
                 let finger = &mut percepts.fingers[i];
@@ -235,7 +245,7 @@ pub fn state(kind: SensorKind, percepts: &Percepts) -> ChannelState {
     match kind {
         SensorKind::ToolPose => see(stamp(&percepts.tool)),
         SensorKind::WristForce => see(stamp(&percepts.wrist)),
-        SensorKind::StereoCamera => {}
+        SensorKind::StereoCamera => see(stamp(&percepts.vision)),
         _ => {
             for finger in &percepts.fingers {
                 see(match kind {

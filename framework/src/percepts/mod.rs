@@ -12,9 +12,11 @@ pub mod channel;
 mod column;
 mod sensor_kind;
 pub mod trust;
+mod vision;
 
 pub use column::Column;
 pub use sensor_kind::{SensorKind, SensorSet};
+pub use vision::{Feature, N_CAMERAS, N_FEATURES, PinholeCamera, StereoRig, VisionFrame};
 
 /// Number of fingers a gripper in deft has (both plants are two-fingered).
 pub const N_FINGERS: usize = 2;
@@ -176,6 +178,9 @@ pub struct Percepts {
     pub wrist: Option<Stamped<Wrench>>,
     /// Per finger: index 0 is the finger on the tool's +y side, 1 on the −y side.
     pub fingers: [FingerPercepts; N_FINGERS],
+    /// The stereo tracker's latest frame: each feature's pixel in each camera, with
+    /// the calibration.
+    pub vision: Option<Stamped<VisionFrame>>,
 }
 
 impl Percepts {
@@ -202,6 +207,29 @@ impl Percepts {
         out(Column::named("wrist_force"), wrist);
         for (i, finger) in self.fingers.iter().enumerate() {
             finger.columns(i, out);
+        }
+        let vision = self.vision.map(|s| s.value);
+        let triangulated = [
+            (
+                Feature::Setpoint,
+                [
+                    "vision_setpoint_x",
+                    "vision_setpoint_y",
+                    "vision_setpoint_z",
+                ],
+            ),
+            (
+                Feature::GraspPoint,
+                ["vision_grasp_x", "vision_grasp_y", "vision_grasp_z"],
+            ),
+        ];
+        for (feature, names) in triangulated {
+            let p = vision
+                .and_then(|v| v.triangulate(feature))
+                .map_or(Vector3::repeat(f64::NAN), |p| p.coords);
+            for (name, x) in names.into_iter().zip(p.iter()) {
+                out(Column::named(name), *x);
+            }
         }
     }
 
