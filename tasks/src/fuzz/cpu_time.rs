@@ -46,13 +46,20 @@ mod tests {
 
     #[test]
     fn work_advances_the_clock_and_sleeping_does_not() {
+        // Spin until the thread has used 20 ms of processor time. On a loaded machine
+        // that takes longer than 20 ms of wall time, so the bound is on the wall time
+        // (a processor clock that never advanced would hit it), not on the share the
+        // scheduler happened to give.
         let before = thread_cpu_time();
         let mut x = 1u64;
         let started = std::time::Instant::now();
-        while started.elapsed() < Duration::from_millis(50) {
-            x = std::hint::black_box(x.wrapping_mul(6364136223846793005).wrapping_add(1));
+        let mut busy = Duration::ZERO;
+        while busy < Duration::from_millis(20) && started.elapsed() < Duration::from_secs(20) {
+            for _ in 0..10_000 {
+                x = std::hint::black_box(x.wrapping_mul(6364136223846793005).wrapping_add(1));
+            }
+            busy = thread_cpu_time() - before;
         }
-        let busy = thread_cpu_time() - before;
         assert!(busy >= Duration::from_millis(20), "{busy:?}");
         let before = thread_cpu_time();
         std::thread::sleep(Duration::from_millis(100));
