@@ -18,4 +18,5 @@
 //!   finger), y = z × x the direction of increasing θ. This is the frame of
 //!   [`deft_framework::TactileFrame`] and [`deft_framework::ContactPoint`].
 
+pub mod cameras;
 pub mod interface;
