@@ -53,7 +53,8 @@ pub struct CameraConfig {
     pub look_at_in_base_m: Point3<f64>,
     /// From the look-at point to the rig's centre, m. Default 1.0: the thesis's cameras
     /// see the workspace "from about 1 m"; at that range the 12.5 mm lenses cover
-    /// 0.68 m × 0.51 m, the whole workspace.
+    /// 0.68 m × 0.51 m, and both cameras see a 0.3 m cube around the look-at point
+    /// (tested), the whole reach the §4.3 tasks use.
     pub distance_m: f64,
     /// Direction of the rig from the look-at point about base z, from base +x, rad.
     /// Default 0: the rig faces the robot from in front, so the image plane is close to

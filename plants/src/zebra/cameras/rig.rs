@@ -118,4 +118,26 @@ mod tests {
             assert!(image_x.z.abs() < 1e-12, "{image_x}");
         }
     }
+
+    #[test]
+    fn both_cameras_see_a_0_3_m_cube_of_workspace_around_the_look_at_point() {
+        let config = CameraConfig::default();
+        let rig = true_rig(&config);
+        for corner in 0..8 {
+            let sign = |bit: usize| {
+                if corner & (1 << bit) == 0 {
+                    -0.15
+                } else {
+                    0.15
+                }
+            };
+            let p = config.look_at_in_base_m + Vector3::new(sign(0), sign(1), sign(2));
+            for (c, camera) in rig.cameras.iter().enumerate() {
+                assert!(camera.project(&p).is_some(), "camera {c} misses corner {p}");
+            }
+        }
+        // Far outside: not imaged.
+        let aside = config.look_at_in_base_m + Vector3::new(0.0, 0.5, 0.0);
+        assert!(rig.cameras.iter().all(|c| c.project(&aside).is_none()));
+    }
 }

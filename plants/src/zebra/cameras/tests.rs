@@ -117,10 +117,24 @@ fn rig_axes(tracker: &StereoTracker) -> [Vector3<f64>; 3] {
 /// Standard deviation of the triangulated look-at point along the rig's axes over
 /// `frames` frames, m, with the frames' mean error along them.
 fn triangulation_spread(config: CameraConfig, frames: u64, seed: u64) -> ([f64; 3], [f64; 3]) {
+    spread_along(config, frames, seed, false)
+}
+
+/// As [`triangulation_spread`], along the rig's axes or (`in_base`) the base frame's.
+fn spread_along(
+    config: CameraConfig,
+    frames: u64,
+    seed: u64,
+    in_base: bool,
+) -> ([f64; 3], [f64; 3]) {
     let config = prompt(config);
     let mut tracker = StereoTracker::new(&config).unwrap();
     tracker.reset(seed);
-    let axes = rig_axes(&tracker);
+    let axes = if in_base {
+        [Vector3::x(), Vector3::y(), Vector3::z()]
+    } else {
+        rig_axes(&tracker)
+    };
     let p = config.look_at_in_base_m;
     let (mut sum, mut sum_sq) = ([0.0; 3], [0.0; 3]);
     for k in 0..frames {
@@ -182,6 +196,21 @@ fn pixel_noise_spreads_the_triangulated_point_mostly_in_depth() {
         );
     }
     assert!(std[2] > 5.0 * std[0], "depth is stereo's weak axis");
+    // The same in the base frame: the rig looks along −x and 30° down, so x carries
+    // most of the depth error and z some of it.
+    let (base, _) = spread_along(config, 4000, 3, true);
+    eprintln!(
+        "  in the base frame: x {:.3} mm, y {:.3} mm, z {:.3} mm",
+        1e3 * base[0],
+        1e3 * base[1],
+        1e3 * base[2]
+    );
+    let (c, s) = (30f64.to_radians().cos(), 30f64.to_radians().sin());
+    let expected_x = (c * std[2]).hypot(s * std[1]);
+    let expected_z = (s * std[2]).hypot(c * std[1]);
+    assert!((base[0] / expected_x - 1.0).abs() < 0.05, "{base:?}");
+    assert!((base[1] / std[0] - 1.0).abs() < 0.05, "{base:?}");
+    assert!((base[2] / expected_z - 1.0).abs() < 0.05, "{base:?}");
     // Removing the noise removes the spread.
     let (std, _) = triangulation_spread(CameraConfig::ideal(), 50, 3);
     assert!(std.iter().all(|s| *s < 1e-9), "{std:?}");
