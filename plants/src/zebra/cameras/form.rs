@@ -221,6 +221,34 @@ mod tests {
     }
 
     #[test]
+    fn every_field_written_out_is_the_default_rig() {
+        let form = read(
+            "Cameras(
+                look_at: (0.35, 0.0, 0.25),
+                distance: 1.0,
+                azimuth_deg: 0.0,
+                elevation_deg: 30.0,
+                baseline: 0.3,
+                focal_length: 0.0125,
+                cell_size: (11e-6, 13e-6),
+                image_size: (768, 494),
+                rate_hz: 30.0,
+                latency: 0.05,
+                pixel_noise: 0.2,
+                pixel_quantum: 0.0,
+                reacquire_frames: 2,
+                occlusion_margin: 0.005,
+                calibration_position_error: 0.001,
+                calibration_rotation_error_deg: 0.1,
+                calibration_focal_error: 0.005,
+                calibration_seed: None,
+            )",
+        )
+        .unwrap();
+        assert_eq!(form.config().unwrap(), CameraConfig::default());
+    }
+
+    #[test]
     fn bad_values_are_errors_at_their_field() {
         let err = read("Cameras(\n  elevation_deg: 90.0)").unwrap_err();
         assert!(
