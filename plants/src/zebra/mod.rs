@@ -19,3 +19,4 @@
 //!   [`deft_framework::TactileFrame`] and [`deft_framework::ContactPoint`].
 
 pub mod interface;
+pub mod world;

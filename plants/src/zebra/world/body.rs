@@ -1,0 +1,189 @@
+//! A free rigid body (the rod on its mount, a pen or a disk in a hand) and the one step
+//! that moves it.
+//!
+//! **Step (semi-implicit Euler, the anchor linearly implicit).** The contact and gravity
+//! forces are taken at the start of the sub-step (explicit; the sub-step is short enough
+//! for the skin, see [`super::WorldConfig::max_substep_s`]); the anchor's springs and
+//! dampers (the rod's mount, the human's grip, both far stiffer than the skin relative to
+//! what they hold) are evaluated at the end of the sub-step, linearised in the
+//! end-of-step twist `V`: `(M + dt·Jᵀ(dt·K + C)J)·V = M·V₀ + dt·(F + Jᵀf₀)`, one 6×6
+//! solve on the stack. That is stable for any anchor stiffness: the rod's mount
+//! (5·10⁶ N/m on 11 g, ≈ 2·10⁴ rad/s) integrates at 0.125 ms where explicit Euler
+//! would need a tenth of that. Then `x += dt·v`, `R = exp(dt·ω)·R`.
+
+use nalgebra::{Isometry3, Matrix3, Matrix6, Translation3, UnitQuaternion, Vector3, Vector6};
+
+/// Mass properties of an object, in its own frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MassProperties {
+    /// Mass, kg (> 0).
+    pub mass_kg: f64,
+    /// Centre of mass, object frame, m.
+    pub com_in_object_m: Vector3<f64>,
+    /// Inertia about the centre of mass, object axes, kg·m².
+    pub inertia_kg_m2: Matrix3<f64>,
+}
+
+/// A spring-damper holding the body: a point spring from a point of the body to a
+/// target point and a rotational spring from the body's orientation to a target one,
+/// with an optional weight support (the holder carries the body's weight, so that at
+/// the target it rests).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Anchor {
+    /// The held point, object frame, m.
+    pub point_in_object_m: Vector3<f64>,
+    /// Where the held point is pulled to, base frame, m.
+    pub target_point_in_base_m: Vector3<f64>,
+    /// The target point's velocity, base frame, m/s.
+    pub target_velocity_m_s: Vector3<f64>,
+    /// The orientation the object's frame is pulled to.
+    pub target_rotation: UnitQuaternion<f64>,
+    /// The target's angular velocity, base frame, rad/s.
+    pub target_angular_velocity_rad_s: Vector3<f64>,
+    /// Translational stiffness, base frame, N/m.
+    pub stiffness_n_m: Matrix3<f64>,
+    /// Translational damping, base frame, N·s/m.
+    pub damping_n_s_m: Matrix3<f64>,
+    /// Rotational stiffness, base frame, N·m/rad.
+    pub rotational_stiffness_n_m_rad: Matrix3<f64>,
+    /// Rotational damping, base frame, N·m·s/rad.
+    pub rotational_damping_n_m_s_rad: Matrix3<f64>,
+    /// Fraction of the body's weight the holder carries (1: all of it).
+    pub weight_support: f64,
+}
+
+/// What the anchor applied to the body over a sub-step (at its end).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct AnchorWrench {
+    /// The springs' and dampers' force on the body at the held point, base, N.
+    pub elastic_force_n: Vector3<f64>,
+    /// Their pure torque on the body, base, N·m.
+    pub elastic_torque_nm: Vector3<f64>,
+    /// The weight support's force on the body, base, N.
+    pub support_force_n: Vector3<f64>,
+    /// The weight support's torque on the body about the held point, base, N·m.
+    pub support_torque_nm: Vector3<f64>,
+    /// Where the held point was, base, m.
+    pub point_in_base_m: Vector3<f64>,
+}
+
+/// A rigid body's state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Body {
+    /// Pose of the object's frame in base.
+    pub pose: Isometry3<f64>,
+    /// Velocity of the centre of mass, base, m/s.
+    pub velocity_m_s: Vector3<f64>,
+    /// Angular velocity, base, rad/s.
+    pub angular_velocity_rad_s: Vector3<f64>,
+    /// Its mass properties.
+    pub mass: MassProperties,
+}
+
+fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
+    v.cross_matrix()
+}
+
+impl Body {
+    /// A body at rest at `pose`.
+    pub fn at_rest(pose: Isometry3<f64>, mass: MassProperties) -> Body {
+        Body {
+            pose,
+            velocity_m_s: Vector3::zeros(),
+            angular_velocity_rad_s: Vector3::zeros(),
+            mass,
+        }
+    }
+
+    /// Centre of mass, base, m.
+    pub fn com_in_base(&self) -> Vector3<f64> {
+        (self.pose * nalgebra::Point3::from(self.mass.com_in_object_m)).coords
+    }
+
+    /// Inertia about the centre of mass in base axes, kg·m².
+    pub fn inertia_in_base(&self) -> Matrix3<f64> {
+        let r = self.pose.rotation.to_rotation_matrix();
+        r.matrix() * self.mass.inertia_kg_m2 * r.matrix().transpose()
+    }
+
+    /// Advances by `dt_s` under `force_n` at the centre of mass and `torque_nm` (base;
+    /// contacts and gravity), held by `anchor`; returns what the anchor applied.
+    pub fn step(
+        &mut self,
+        force_n: &Vector3<f64>,
+        torque_nm: &Vector3<f64>,
+        anchor: Option<&Anchor>,
+        gravity_m_s2: f64,
+        dt_s: f64,
+    ) -> Option<AnchorWrench> {
+        let m = self.mass.mass_kg;
+        let inertia = self.inertia_in_base();
+        let com = self.com_in_base();
+        let mut a = Matrix6::zeros();
+        a.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&(Matrix3::identity() * m));
+        a.fixed_view_mut::<3, 3>(3, 3).copy_from(&inertia);
+        let v0 = Vector6::new(
+            self.velocity_m_s.x,
+            self.velocity_m_s.y,
+            self.velocity_m_s.z,
+            self.angular_velocity_rad_s.x,
+            self.angular_velocity_rad_s.y,
+            self.angular_velocity_rad_s.z,
+        );
+        let weight = Vector3::new(0.0, 0.0, -m * gravity_m_s2);
+        let gyroscopic = -self
+            .angular_velocity_rad_s
+            .cross(&(inertia * self.angular_velocity_rad_s));
+        let mut f = Vector6::zeros();
+        f.fixed_rows_mut::<3>(0).copy_from(&(force_n + weight));
+        f.fixed_rows_mut::<3>(3).copy_from(&(torque_nm + gyroscopic));
+        let mut b = a * v0 + f * dt_s;
+        // Linearised anchor: f(V) = f0 − G·J·V, τ(V) = τ0 − Gr·ω.
+        let mut held = None;
+        if let Some(anchor) = anchor {
+            let point = (self.pose * nalgebra::Point3::from(anchor.point_in_object_m)).coords;
+            let r = point - com;
+            let mut j = nalgebra::Matrix3x6::zeros();
+            j.fixed_view_mut::<3, 3>(0, 0).copy_from(&Matrix3::identity());
+            j.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-skew(&r)));
+            let g = anchor.stiffness_n_m * dt_s + anchor.damping_n_s_m;
+            let f0 = -anchor.stiffness_n_m * (point - anchor.target_point_in_base_m)
+                + g * anchor.target_velocity_m_s;
+            let error = (self.pose.rotation * anchor.target_rotation.inverse()).scaled_axis();
+            let gr = anchor.rotational_stiffness_n_m_rad * dt_s + anchor.rotational_damping_n_m_s_rad;
+            let tau0 = -anchor.rotational_stiffness_n_m_rad * error
+                + gr * anchor.target_angular_velocity_rad_s;
+            // The holder carries the weight: an upward force at the held point and the
+            // torque that makes it act as if at the centre of mass.
+            let support = -weight * anchor.weight_support;
+            let support_torque = -r.cross(&support);
+            a += j.transpose() * g * j * dt_s;
+            let mut angular = a.fixed_view_mut::<3, 3>(3, 3);
+            angular += gr * dt_s;
+            // The support at the held point with its torque: a net force at the centre
+            // of mass, no torque.
+            let mut anchor_f = j.transpose() * (f0 + support);
+            let mut torque_rows = anchor_f.fixed_rows_mut::<3>(3);
+            torque_rows += tau0 + support_torque;
+            b += anchor_f * dt_s;
+            held = Some((j, g, f0, gr, tau0, support, support_torque, point));
+        }
+        let v = a.lu().solve(&b).unwrap_or(v0);
+        let v = if v.iter().all(|c| c.is_finite()) { v } else { v0 };
+        self.velocity_m_s = v.fixed_rows::<3>(0).into_owned();
+        self.angular_velocity_rad_s = v.fixed_rows::<3>(3).into_owned();
+        let new_com = com + self.velocity_m_s * dt_s;
+        let rotation =
+            UnitQuaternion::from_scaled_axis(self.angular_velocity_rad_s * dt_s) * self.pose.rotation;
+        let com_offset = rotation * self.mass.com_in_object_m;
+        self.pose = Isometry3::from_parts(Translation3::from(new_com - com_offset), rotation);
+        held.map(|(j, g, f0, gr, tau0, support, support_torque, point)| AnchorWrench {
+            elastic_force_n: f0 - g * (j * v),
+            elastic_torque_nm: tau0 - gr * self.angular_velocity_rad_s,
+            support_force_n: support,
+            support_torque_nm: support_torque,
+            point_in_base_m: point,
+        })
+    }
+}
