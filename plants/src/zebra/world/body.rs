@@ -137,7 +137,8 @@ impl Body {
             .cross(&(inertia * self.angular_velocity_rad_s));
         let mut f = Vector6::zeros();
         f.fixed_rows_mut::<3>(0).copy_from(&(force_n + weight));
-        f.fixed_rows_mut::<3>(3).copy_from(&(torque_nm + gyroscopic));
+        f.fixed_rows_mut::<3>(3)
+            .copy_from(&(torque_nm + gyroscopic));
         let mut b = a * v0 + f * dt_s;
         // Linearised anchor: f(V) = f0 − G·J·V, τ(V) = τ0 − Gr·ω.
         let mut held = None;
@@ -145,13 +146,15 @@ impl Body {
             let point = (self.pose * nalgebra::Point3::from(anchor.point_in_object_m)).coords;
             let r = point - com;
             let mut j = nalgebra::Matrix3x6::zeros();
-            j.fixed_view_mut::<3, 3>(0, 0).copy_from(&Matrix3::identity());
+            j.fixed_view_mut::<3, 3>(0, 0)
+                .copy_from(&Matrix3::identity());
             j.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-skew(&r)));
             let g = anchor.stiffness_n_m * dt_s + anchor.damping_n_s_m;
             let f0 = -anchor.stiffness_n_m * (point - anchor.target_point_in_base_m)
                 + g * anchor.target_velocity_m_s;
             let error = (self.pose.rotation * anchor.target_rotation.inverse()).scaled_axis();
-            let gr = anchor.rotational_stiffness_n_m_rad * dt_s + anchor.rotational_damping_n_m_s_rad;
+            let gr =
+                anchor.rotational_stiffness_n_m_rad * dt_s + anchor.rotational_damping_n_m_s_rad;
             let tau0 = -anchor.rotational_stiffness_n_m_rad * error
                 + gr * anchor.target_angular_velocity_rad_s;
             // The holder carries the weight: an upward force at the held point and the
@@ -170,20 +173,26 @@ impl Body {
             held = Some((j, g, f0, gr, tau0, support, support_torque, point));
         }
         let v = a.lu().solve(&b).unwrap_or(v0);
-        let v = if v.iter().all(|c| c.is_finite()) { v } else { v0 };
+        let v = if v.iter().all(|c| c.is_finite()) {
+            v
+        } else {
+            v0
+        };
         self.velocity_m_s = v.fixed_rows::<3>(0).into_owned();
         self.angular_velocity_rad_s = v.fixed_rows::<3>(3).into_owned();
         let new_com = com + self.velocity_m_s * dt_s;
-        let rotation =
-            UnitQuaternion::from_scaled_axis(self.angular_velocity_rad_s * dt_s) * self.pose.rotation;
+        let rotation = UnitQuaternion::from_scaled_axis(self.angular_velocity_rad_s * dt_s)
+            * self.pose.rotation;
         let com_offset = rotation * self.mass.com_in_object_m;
         self.pose = Isometry3::from_parts(Translation3::from(new_com - com_offset), rotation);
-        held.map(|(j, g, f0, gr, tau0, support, support_torque, point)| AnchorWrench {
-            elastic_force_n: f0 - g * (j * v),
-            elastic_torque_nm: tau0 - gr * self.angular_velocity_rad_s,
-            support_force_n: support,
-            support_torque_nm: support_torque,
-            point_in_base_m: point,
-        })
+        held.map(
+            |(j, g, f0, gr, tau0, support, support_torque, point)| AnchorWrench {
+                elastic_force_n: f0 - g * (j * v),
+                elastic_torque_nm: tau0 - gr * self.angular_velocity_rad_s,
+                support_force_n: support,
+                support_torque_nm: support_torque,
+                point_in_base_m: point,
+            },
+        )
     }
 }

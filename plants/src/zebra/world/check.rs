@@ -40,23 +40,41 @@ fn vector_within(field: &'static str, v: &Vector3<f64>, limit: f64) -> Result<()
     if v.iter().all(|c| c.is_finite() && c.abs() <= limit) {
         Ok(())
     } else {
-        reject(field, v.as_slice(), "must be finite and within 100 m on each axis")
+        reject(
+            field,
+            v.as_slice(),
+            "must be finite and within 100 m on each axis",
+        )
     }
 }
 
 fn positive_vector(field: &'static str, v: &Vector3<f64>) -> Result<(), InvalidField> {
-    if v.iter().all(|c| c.is_finite() && *c > 0.0 && *c <= MAX_DISTANCE_M) {
+    if v.iter()
+        .all(|c| c.is_finite() && *c > 0.0 && *c <= MAX_DISTANCE_M)
+    {
         Ok(())
     } else {
-        reject(field, v.as_slice(), "must have every component positive (and at most 100 m)")
+        reject(
+            field,
+            v.as_slice(),
+            "must have every component positive (and at most 100 m)",
+        )
     }
 }
 
-fn non_negative_vector(field: &'static str, v: &Vector3<f64>, max: f64) -> Result<(), InvalidField> {
+fn non_negative_vector(
+    field: &'static str,
+    v: &Vector3<f64>,
+    max: f64,
+) -> Result<(), InvalidField> {
     if v.iter().all(|c| c.is_finite() && *c >= 0.0 && *c <= max) {
         Ok(())
     } else {
-        reject(field, v.as_slice(), "must have every component within its allowed range (see the field's docs)")
+        reject(
+            field,
+            v.as_slice(),
+            "must have every component within its allowed range (see the field's docs)",
+        )
     }
 }
 
@@ -87,14 +105,24 @@ fn check_fingertip(f: &FingertipConfig) -> Result<(), InvalidField> {
     within("fingertip.length_m", f.length_m, 1e-4, 1.0)?;
     positive("fingertip.normal_stiffness_n_m", f.normal_stiffness_n_m)?;
     non_negative("fingertip.normal_damping_n_s_m", f.normal_damping_n_s_m)?;
-    positive("fingertip.tangential_stiffness_n_m", f.tangential_stiffness_n_m)?;
-    non_negative("fingertip.tangential_damping_n_s_m", f.tangential_damping_n_s_m)
+    positive(
+        "fingertip.tangential_stiffness_n_m",
+        f.tangential_stiffness_n_m,
+    )?;
+    non_negative(
+        "fingertip.tangential_damping_n_s_m",
+        f.tangential_damping_n_s_m,
+    )
 }
 
 fn check_object(object: &ObjectConfig) -> Result<(), InvalidField> {
     match object {
         ObjectConfig::Rod(r) => {
-            vector_within("object.free_end_in_base_m", &r.free_end_in_base_m, MAX_DISTANCE_M)?;
+            vector_within(
+                "object.free_end_in_base_m",
+                &r.free_end_in_base_m,
+                MAX_DISTANCE_M,
+            )?;
             finite("object.yaw_rad", r.yaw_rad)?;
             within("object.diameter_m", r.diameter_m, 1e-4, 1.0)?;
             within("object.length_m", r.length_m, 1e-3, 10.0)?;
@@ -103,7 +131,11 @@ fn check_object(object: &ObjectConfig) -> Result<(), InvalidField> {
             }
             positive("object.wall_m", r.wall_m)?;
             if r.wall_m > 0.5 * r.diameter_m {
-                reject("object.wall_m", r.wall_m, "must be at most the tube's radius")?;
+                reject(
+                    "object.wall_m",
+                    r.wall_m,
+                    "must be at most the tube's radius",
+                )?;
             }
             positive("object.density_kg_m3", r.density_kg_m3)?;
             positive("object.youngs_modulus_pa", r.youngs_modulus_pa)?;
@@ -149,7 +181,10 @@ fn check_human(h: &HumanConfig) -> Result<(), InvalidField> {
         &h.hold_point_in_object_m,
         MAX_DISTANCE_M,
     )?;
-    pose("object.human.presented_pose_in_base", &h.presented_pose_in_base)?;
+    pose(
+        "object.human.presented_pose_in_base",
+        &h.presented_pose_in_base,
+    )?;
     positive(
         "object.human.translational_stiffness_n_m",
         h.translational_stiffness_n_m,
@@ -166,9 +201,22 @@ fn check_human(h: &HumanConfig) -> Result<(), InvalidField> {
         "object.human.rotational_damping_n_m_s_rad",
         h.rotational_damping_n_m_s_rad,
     )?;
-    positive("object.human.release_normal_force_n", h.release_normal_force_n)?;
-    within("object.human.release_dwell_s", h.release_dwell_s, 0.0, 3600.0)?;
-    within("object.human.release_duration_s", h.release_duration_s, 0.0, 3600.0)?;
+    positive(
+        "object.human.release_normal_force_n",
+        h.release_normal_force_n,
+    )?;
+    within(
+        "object.human.release_dwell_s",
+        h.release_dwell_s,
+        0.0,
+        3600.0,
+    )?;
+    within(
+        "object.human.release_duration_s",
+        h.release_duration_s,
+        0.0,
+        3600.0,
+    )?;
     positive_vector("object.human.hand_half_extents_m", &h.hand_half_extents_m)?;
     match &h.path {
         HumanPath::Still => Ok(()),

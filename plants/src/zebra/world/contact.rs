@@ -56,7 +56,9 @@ impl RelativeMotion {
         let v_tip = tip_velocity_m_s + tip_angular_velocity_rad_s.cross(&r_tip);
         let v_obj = object_velocity_m_s + object_angular_velocity_rad_s.cross(&r_obj);
         RelativeMotion {
-            velocity_in_tip_m_s: tip_in_base.rotation.inverse_transform_vector(&(v_tip - v_obj)),
+            velocity_in_tip_m_s: tip_in_base
+                .rotation
+                .inverse_transform_vector(&(v_tip - v_obj)),
         }
     }
 }

@@ -303,13 +303,13 @@ fn degrees(v: &(f64, f64, f64)) -> Vector3<f64> {
 impl HumanForm {
     /// The world's hand, over the object's own `default` for what is not written.
     pub fn config(&self, default: &HumanConfig) -> HumanConfig {
-        let rotation = self.rotation_deg.as_ref().map_or(
-            default.presented_pose_in_base.rotation,
-            |r| {
-                let r = degrees(r);
-                UnitQuaternion::from_euler_angles(r.x, r.y, r.z)
-            },
-        );
+        let rotation =
+            self.rotation_deg
+                .as_ref()
+                .map_or(default.presented_pose_in_base.rotation, |r| {
+                    let r = degrees(r);
+                    UnitQuaternion::from_euler_angles(r.x, r.y, r.z)
+                });
         let path = match &self.path {
             PathForm::Still => HumanPath::Still,
             PathForm::Waypoints(w) => {
@@ -386,7 +386,10 @@ impl ZebraObjectForm {
                         0.5 * r.diameter
                     ))
                     .at(&[Seg::Index(0), Seg::Field("wall")])
-                    .also_at(&[Seg::Index(0), Seg::Field("diameter")], "the tube's diameter"));
+                    .also_at(
+                        &[Seg::Index(0), Seg::Field("diameter")],
+                        "the tube's diameter",
+                    ));
                 }
                 if r.length <= r.diameter {
                     return Err(FormError::new("`length` must exceed the `diameter`")

@@ -106,8 +106,7 @@ impl Human {
     /// moved along the path) at `time_s`, and its offset.
     pub fn hand_pose(&self, time_s: f64) -> (Isometry3<f64>, HandOffset) {
         let c = &self.config;
-        let presented =
-            c.presented_pose_in_base * Translation3::from(c.hold_point_in_object_m);
+        let presented = c.presented_pose_in_base * Translation3::from(c.hold_point_in_object_m);
         let o = self.offset(time_s);
         let pose = Isometry3::from_parts(
             Translation3::from(presented.translation.vector + o.offset_m),

@@ -54,7 +54,9 @@ fn cylinder_inertia(mass_kg: f64, radius2_sum_m2: f64, length_m: f64) -> Matrix3
 
 fn box_inertia(mass_kg: f64, size_m: &Vector3<f64>) -> Matrix3<f64> {
     let s2 = size_m.component_mul(size_m);
-    Matrix3::from_diagonal(&(Vector3::new(s2.y + s2.z, s2.x + s2.z, s2.x + s2.y) * (mass_kg / 12.0)))
+    Matrix3::from_diagonal(
+        &(Vector3::new(s2.y + s2.z, s2.x + s2.z, s2.x + s2.y) * (mass_kg / 12.0)),
+    )
 }
 
 impl Object {
@@ -84,8 +86,7 @@ fn rod(r: &RodConfig) -> Object {
     let pose = Isometry3::from_parts(Translation3::from(root), rotation);
     let r_o = 0.5 * r.diameter_m;
     let r_i = r_o - r.wall_m;
-    let mass_kg =
-        r.density_kg_m3 * std::f64::consts::PI * (r_o * r_o - r_i * r_i) * r.length_m;
+    let mass_kg = r.density_kg_m3 * std::f64::consts::PI * (r_o * r_o - r_i * r_i) * r.length_m;
     let mass = MassProperties {
         mass_kg,
         com_in_object_m: Vector3::new(0.5 * r.length_m, 0.0, 0.0),
@@ -101,7 +102,8 @@ fn rod(r: &RodConfig) -> Object {
     let zeta = r.damping_ratio;
     let critical = |k: f64, m: f64| 2.0 * (k * m).sqrt();
     let frame = rotation.to_rotation_matrix();
-    let in_base = |d: Vector3<f64>| frame.matrix() * Matrix3::from_diagonal(&d) * frame.matrix().transpose();
+    let in_base =
+        |d: Vector3<f64>| frame.matrix() * Matrix3::from_diagonal(&d) * frame.matrix().transpose();
     let anchor = Anchor {
         point_in_object_m: Vector3::zeros(),
         target_point_in_base_m: root,
@@ -109,8 +111,7 @@ fn rod(r: &RodConfig) -> Object {
         target_rotation: rotation,
         target_angular_velocity_rad_s: Vector3::zeros(),
         stiffness_n_m: Matrix3::identity() * r.sensor_stiffness_n_m,
-        damping_n_s_m: Matrix3::identity()
-            * (zeta * critical(r.sensor_stiffness_n_m, mass_kg)),
+        damping_n_s_m: Matrix3::identity() * (zeta * critical(r.sensor_stiffness_n_m, mass_kg)),
         rotational_stiffness_n_m_rad: in_base(Vector3::new(torsion, bending, bending)),
         rotational_damping_n_m_s_rad: in_base(Vector3::new(
             zeta * critical(torsion, i_axial),
@@ -159,7 +160,10 @@ fn plate(p: &PlateConfig) -> Object {
         ],
         occluder: Some((
             p.upright_size_m * 0.5,
-            Isometry3::from_parts(Translation3::from(upright_centre), UnitQuaternion::identity()),
+            Isometry3::from_parts(
+                Translation3::from(upright_centre),
+                UnitQuaternion::identity(),
+            ),
         )),
     }
 }

@@ -167,7 +167,9 @@ fn round_contact(
     };
     let core_a = object_in_tip * point3_from_parry(core.a);
     let core_b = object_in_tip * point3_from_parry(core.b);
-    let e = (core_b - core_a).try_normalize(1e-15).unwrap_or(Vector3::x());
+    let e = (core_b - core_a)
+        .try_normalize(1e-15)
+        .unwrap_or(Vector3::x());
     let sin2 = 1.0 - e.z * e.z;
     if sin2 < PARALLEL_ANGLE_RAD.sin().powi(2) {
         // Along the fingertip: a line over the axial overlap of the two.
@@ -240,25 +242,25 @@ fn block_contact(
     // The fingertip axis's ends in the block's frame.
     let a = tip_in_box * Point3::new(0.0, 0.0, -tip.half_length_m);
     let b = tip_in_box * Point3::new(0.0, 0.0, tip.half_length_m);
-    let (normal_in_box, gjk) =
-        match closest_points_support_map_support_map(&pos12, axis, cuboid, r) {
-            ClosestPoints::Disjoint => return None,
-            ClosestPoints::WithinMargin(p_axis, p_box) => {
-                let p_axis = point3_from_parry(p_axis);
-                let p_box = point3_from_parry(p_box);
-                let d = tip_in_box * p_axis - p_box;
-                let distance = d.norm();
-                if distance <= 1e-12 {
-                    (nearest_face_normal(cuboid, &nalgebra::center(&a, &b)), None)
-                } else {
-                    (d / distance, Some((p_axis, p_box, distance)))
-                }
-            }
-            // The axis inside the block (deeper than any skin): the face nearest its middle.
-            ClosestPoints::Intersecting => {
+    let (normal_in_box, gjk) = match closest_points_support_map_support_map(&pos12, axis, cuboid, r)
+    {
+        ClosestPoints::Disjoint => return None,
+        ClosestPoints::WithinMargin(p_axis, p_box) => {
+            let p_axis = point3_from_parry(p_axis);
+            let p_box = point3_from_parry(p_box);
+            let d = tip_in_box * p_axis - p_box;
+            let distance = d.norm();
+            if distance <= 1e-12 {
                 (nearest_face_normal(cuboid, &nalgebra::center(&a, &b)), None)
+            } else {
+                (d / distance, Some((p_axis, p_box, distance)))
             }
-        };
+        }
+        // The axis inside the block (deeper than any skin): the face nearest its middle.
+        ClosestPoints::Intersecting => {
+            (nearest_face_normal(cuboid, &nalgebra::center(&a, &b)), None)
+        }
+    };
     let (i, _) = (normal_in_box.iamax(), ());
     let face = normal_in_box[i].abs() > (0.5f64).to_radians().cos();
     if face || gjk.is_none() {

@@ -254,7 +254,14 @@ impl ZebraWorld {
                 torque_nm: mount_torque * scale,
             });
         }
-        if !object.body.pose.translation.vector.iter().all(|c| c.is_finite()) {
+        if !object
+            .body
+            .pose
+            .translation
+            .vector
+            .iter()
+            .all(|c| c.is_finite())
+        {
             // Never reached with a checked config; a world that blew up starts again
             // rather than feeding NaN to the arm.
             object.reset(0);
@@ -325,7 +332,10 @@ impl ZebraWorld {
 /// What the mount's sensor reads over a sub-step: the elastic wrench the rod passes to
 /// it (the negative of the mount's on the rod), about the sensor's origin; the weight
 /// support is tared out.
-fn mount_reading(w: &AnchorWrench, sensor_in_base_m: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+fn mount_reading(
+    w: &AnchorWrench,
+    sensor_in_base_m: &Vector3<f64>,
+) -> (Vector3<f64>, Vector3<f64>) {
     let force = -w.elastic_force_n;
     let torque = -w.elastic_torque_nm + (w.point_in_base_m - sensor_in_base_m).cross(&force);
     (force, torque)
@@ -345,8 +355,7 @@ fn hand_anchor(human: &super::human::Human, time_s: f64, grip: f64) -> Anchor {
         stiffness_n_m: Matrix3::identity() * (grip * c.translational_stiffness_n_m),
         damping_n_s_m: Matrix3::identity() * (grip * c.translational_damping_n_s_m),
         rotational_stiffness_n_m_rad: Matrix3::identity() * (grip * c.rotational_stiffness_n_m_rad),
-        rotational_damping_n_m_s_rad: Matrix3::identity()
-            * (grip * c.rotational_damping_n_m_s_rad),
+        rotational_damping_n_m_s_rad: Matrix3::identity() * (grip * c.rotational_damping_n_m_s_rad),
         weight_support: grip,
     }
 }
@@ -360,8 +369,17 @@ fn extrapolate(tip: &FingertipPose, tau_s: f64) -> Isometry3<f64> {
 }
 
 fn pose_is_finite(tip: &FingertipPose) -> bool {
-    tip.tip_in_base.translation.vector.iter().all(|c| c.is_finite() && c.abs() < 1e3)
-        && tip.tip_in_base.rotation.coords.iter().all(|c| c.is_finite())
+    tip.tip_in_base
+        .translation
+        .vector
+        .iter()
+        .all(|c| c.is_finite() && c.abs() < 1e3)
+        && tip
+            .tip_in_base
+            .rotation
+            .coords
+            .iter()
+            .all(|c| c.is_finite())
         && tip.linear_velocity_m_s.iter().all(|c| c.is_finite())
         && tip.angular_velocity_rad_s.iter().all(|c| c.is_finite())
 }
