@@ -333,6 +333,9 @@ impl Default for HumanConfig {
 
 /// How the human hand moves: the hand (at the hold point) is displaced and turned
 /// about the hold point relative to where it presented the object.
+// The waypoints are a fixed array so that the config stays `Copy` and the step never
+// allocates; the size difference is the point.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum HumanPath {
     /// It holds still at the presented pose.

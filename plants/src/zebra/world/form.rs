@@ -84,7 +84,7 @@ fn within_an_hour(name: &'static str, x: &f64) -> Result<(), FormError> {
 }
 
 /// A scripted path: 1 to [`MAX_WAYPOINTS`] waypoints, each after the one before.
-fn waypoint_list(name: &'static str, v: &Vec<WaypointForm>) -> Result<(), FormError> {
+fn waypoint_list(name: &'static str, v: &[WaypointForm]) -> Result<(), FormError> {
     if v.is_empty() || v.len() > MAX_WAYPOINTS {
         return Err(FormError::new(format!(
             "`{name}` must hold 1 to {MAX_WAYPOINTS} waypoints, got {}",

@@ -16,7 +16,7 @@ struct Term {
 }
 
 /// Stream of the human path's random numbers (separate from every sensor's noise).
-const PATH_STREAM: u64 = 0x4855_4d41_4e;
+const PATH_STREAM: u64 = 0x0048_554d_414e;
 
 /// Where the hand is: its displacement and rotation (a rotation vector about the hold
 /// point, base) from where it presented the object, and their rates.

@@ -8,6 +8,8 @@ use super::human::Human;
 use super::shape::ObjectShape;
 
 /// What holds the object.
+// One holder per world, built once: the size difference costs nothing.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug, PartialEq)]
 pub enum Holder {
     /// The rod's mount: a fixed anchor at the sensor; whether it is the sensor.
