@@ -189,3 +189,35 @@ fn without_friction_the_released_pen_slides_out_of_the_grip() {
     let fell = at_release.translation.vector.z - pen.translation.vector.z;
     assert!(fell > 0.1, "fell only {fell} m");
 }
+
+#[test]
+fn a_floppy_disk_is_pinched_on_its_faces_along_a_line_and_carried_after_the_hand_lets_go() {
+    let mut w = world(ObjectConfig::Floppy(
+        crate::zebra::world::FloppyConfig::default(),
+    ));
+    // The disk hangs with its faces normal to base y, grasped edge on top at z = 0.2:
+    // vertical fingertips 15 mm below the edge, jaws along y, 0.5 mm into each face.
+    let centre = Vector3::new(0.4, 0.0, 0.2 - 0.015);
+    let grip = tool(centre, Vector3::y());
+    let opening = 0.0033 - 0.001;
+    let mut t = 0;
+    let loads = run(&mut w, &mut t, 1200, &tips_at(&grip, opening));
+    assert_eq!(w.human_holds(), Some(false));
+    for load in loads {
+        let c = load.contact.unwrap();
+        let crate::sensors::tactile::ContactShape::Line { length_m, .. } = c.shape else {
+            panic!("{:?}", c.shape)
+        };
+        assert!((length_m - 0.025).abs() < 1e-9, "{length_m}");
+        assert!(c.angle_rad.abs() < 1e-3, "θ = {}", c.angle_rad);
+        assert!(
+            (c.normal_force_n - 1.5).abs() < 0.05,
+            "{}",
+            c.normal_force_n
+        );
+    }
+    let at_release = w.object_pose().unwrap();
+    run(&mut w, &mut t, 2000, &tips_at(&grip, opening));
+    let slid = (w.object_pose().unwrap().translation.vector - at_release.translation.vector).norm();
+    assert!(slid < 2e-4, "slid {slid} m");
+}
