@@ -20,3 +20,4 @@
 
 pub mod cameras;
 pub mod interface;
+pub mod world;
