@@ -108,6 +108,10 @@ pub struct GroundTruth {
     /// object passes to its mount, base frame, about the sensor's origin, N and N·m
     /// (the instrumented rod of §4.3.1); `None` when the object has no such mount.
     pub mount_wrench: Option<Wrench>,
+    /// Which joints of an arm stand at a position limit the command would drive them
+    /// further into, one bit per joint (bit `i` for joint `i + 1`); 0 for a plant
+    /// without such joints.
+    pub joints_at_limit: u8,
 }
 
 impl GroundTruth {
@@ -115,8 +119,8 @@ impl GroundTruth {
     /// and yaw, base frame, m and rad), the net force and torque on it (N, N·m), and per
     /// finger the true normal force, the contact centre's distance along the surface
     /// from θ = 0 (m) and the shear force (N); the surroundings' force on the object, the
-    /// probe's force, the tracked pose (x, y, yaw) and the mount sensor's wrench; NaN
-    /// where there is nothing.
+    /// probe's force, the tracked pose (x, y, yaw), the mount sensor's wrench and the
+    /// bitmask of joints at a limit; NaN where there is nothing.
     pub fn columns(&self, out: &mut dyn FnMut(Column, f64)) {
         let (position, yaw) = self
             .object_pose_in_base
@@ -181,6 +185,10 @@ impl GroundTruth {
         for (name, x) in names.into_iter().zip(mount) {
             out(Column::named(name), x);
         }
+        out(
+            Column::named("joints_at_limit"),
+            f64::from(self.joints_at_limit),
+        );
     }
 }
 
@@ -196,6 +204,7 @@ impl Default for GroundTruth {
             probe_force_n: None,
             tracked_object_pose_in_base: None,
             mount_wrench: None,
+            joints_at_limit: 0,
         }
     }
 }

@@ -66,5 +66,6 @@ plant_vocabulary! {
         Integrator(integrator::IntegratorForm),
         FingerRig(rig::FingerRigForm),
         PlanarHand(hand::PlanarHandForm),
+        ZebraZero(deft_plants::zebra::ZebraZeroForm),
     }
 }

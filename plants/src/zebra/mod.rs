@@ -17,5 +17,30 @@
 //!   the cylinder axis (tool x), x the outward normal at θ = 0 (pointing at the other
 //!   finger), y = z × x the direction of increasing θ. This is the frame of
 //!   [`deft_framework::TactileFrame`] and [`deft_framework::ContactPoint`].
+//!
+//! The parts built so far:
+//!
+//! - [`arm`]: kinematics, the host's twist resolution, the joint drives.
+//! - [`gripper`]: the screw gripper.
+//! - [`wrist`]: the wrist force/torque sensor.
+//! - [`sensors`]: the tool pose from the encoders and the fingertips' arrays.
+//! - [`ZebraZeroConfig`], [`ZebraZeroPlant`] and its file form [`ZebraZeroForm`].
 
+pub mod arm;
+mod config;
+mod form;
+pub mod gripper;
 pub mod interface;
+mod plant;
+pub mod sensors;
+pub mod wrist;
+
+#[cfg(test)]
+mod tests;
+
+pub use config::{
+    DEFAULT_CABLE_GAIN_FACTOR, DEFAULT_CABLE_NOISE_SIGMA_V, ForceFloatConfig, ZebraConfigError,
+    ZebraZeroConfig, zebra_tactile_array,
+};
+pub use form::{ArmForm, ForceFloatForm, GripperForm, TipsForm, WristForm, ZebraZeroForm};
+pub use plant::{ARM_JOINTS, ZebraZeroPlant, fingertip_poses};

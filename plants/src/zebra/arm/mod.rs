@@ -1,0 +1,16 @@
+//! The Zebra ZERO's six-joint arm: geometry and kinematics ([`ArmKinematics`]), the
+//! host's resolution of a tool-frame twist into joint rates ([`resolve_twist`]), and
+//! each joint's drive train with its servo, friction and backlash ([`JointDrive`]);
+//! [`Arm`] holds the six together.
+
+mod arm;
+mod config;
+mod drive;
+mod kinematics;
+mod resolve;
+
+pub use arm::Arm;
+pub use config::{ArmConfig, DEFAULT_SERVO_BANDWIDTH_HZ, JointConfig, N_JOINTS};
+pub use drive::{JointDrive, coulomb_step};
+pub use kinematics::{ArmKinematics, JointVector};
+pub use resolve::{Resolution, damping_for, resolve_twist};
