@@ -3,13 +3,13 @@
 //! each joint's drive train with its servo, friction and backlash ([`JointDrive`]);
 //! [`Arm`] holds the six together.
 
-mod arm;
+mod chain;
 mod config;
 mod drive;
 mod kinematics;
 mod resolve;
 
-pub use arm::Arm;
+pub use chain::Arm;
 pub use config::{ArmConfig, DEFAULT_SERVO_BANDWIDTH_HZ, JointConfig, N_JOINTS};
 pub use drive::{JointDrive, coulomb_step};
 pub use kinematics::{ArmKinematics, JointVector};

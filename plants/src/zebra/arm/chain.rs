@@ -78,9 +78,10 @@ impl Arm {
 
     /// One physics step of `dt_s` with `external_torque_nm` on each link.
     pub fn step(&mut self, external_torque_nm: &JointVector, dt_s: f64) {
-        for i in 0..N_JOINTS {
-            let rate = self.setpoint.rates_rad_s[i];
-            self.joints[i].step(&self.config.joints[i], rate, external_torque_nm[i], dt_s);
+        let rates = self.setpoint.rates_rad_s;
+        let drives = self.joints.iter_mut().zip(&self.config.joints);
+        for ((drive, config), (rate, torque)) in drives.zip(rates.iter().zip(external_torque_nm)) {
+            drive.step(config, *rate, *torque, dt_s);
         }
     }
 
