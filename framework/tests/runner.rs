@@ -459,6 +459,19 @@ fn the_trace_header_names_every_channel() {
         "tracked_x",
         "tracked_y",
         "tracked_yaw",
+        "mount_fx",
+        "mount_fy",
+        "mount_fz",
+        "mount_tx",
+        "mount_ty",
+        "mount_tz",
+        "joints_at_limit",
+        "vision_setpoint_x",
+        "vision_setpoint_y",
+        "vision_setpoint_z",
+        "vision_grasp_x",
+        "vision_grasp_y",
+        "vision_grasp_z",
     ]
     .map(String::from)
     .to_vec();
