@@ -471,6 +471,7 @@ fn the_trace_header_names_every_channel() {
         "mount_tx",
         "mount_ty",
         "mount_tz",
+        "joints_at_limit",
     ]
     .map(String::from)
     .to_vec();
