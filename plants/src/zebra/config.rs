@@ -4,7 +4,9 @@
 use deft_framework::{Nanos, SampleRate};
 
 use super::arm::{ArmConfig, JointVector};
+use super::cameras::{CameraConfig, CameraError};
 use super::gripper::GripperConfig;
+use super::world::{WorldConfig, WorldError};
 use super::wrist::WristConfig;
 use crate::config_check::{InvalidField, non_negative, positive, reject};
 use crate::sensors::tactile::{TactileArrayConfig, TactileError};
@@ -25,6 +27,12 @@ pub enum ZebraConfigError {
     /// The tactile arrays cannot be built.
     #[error("the tactile arrays (`tactile`): {0}")]
     Tactile(#[from] TactileError),
+    /// The world (its object) is impossible.
+    #[error("the world (`world.{}`): {} {}", .0.field, .0.value, .0.requirement)]
+    World(WorldError),
+    /// The cameras are impossible.
+    #[error("the cameras (`cameras.{}`): {} {}", .0.field, .0.value, .0.requirement)]
+    Cameras(CameraError),
 }
 
 impl From<InvalidField> for ZebraConfigError {
@@ -126,6 +134,13 @@ pub struct ZebraZeroConfig {
     pub max_tool_speed_m_s: f64,
     /// Fastest tool turn the host accepts, rad/s. Default 1.5.
     pub max_tool_angular_speed_rad_s: f64,
+    /// The world the fingertips touch: its object (none by default) and the skin's
+    /// contact law. Its fingertip radius is the arrays' outer radius
+    /// ([`ZebraZeroConfig::tip_radius_m`]) whatever `world.fingertip.radius_m` says:
+    /// one fingertip, seen by the arrays and touched by the world.
+    pub world: WorldConfig,
+    /// The stereo cameras and their tracker.
+    pub cameras: CameraConfig,
 }
 
 impl Default for ZebraZeroConfig {
@@ -144,6 +159,8 @@ impl Default for ZebraZeroConfig {
             control_period_ns: 10_000_000,
             max_tool_speed_m_s: 0.3,
             max_tool_angular_speed_rad_s: 1.5,
+            world: WorldConfig::default(),
+            cameras: CameraConfig::default(),
         }
     }
 }
@@ -152,6 +169,14 @@ impl ZebraZeroConfig {
     /// Radius of the fingertips' contact surface, m (the arrays' outer radius).
     pub fn tip_radius_m(&self) -> f64 {
         self.tactile.outer_radius_m()
+    }
+
+    /// The world as the plant builds it: `world` with the fingertips' radius made the
+    /// arrays' outer radius.
+    pub fn world_config(&self) -> WorldConfig {
+        let mut world = self.world;
+        world.fingertip.radius_m = self.tip_radius_m();
+        world
     }
 
     /// Checks every field, naming the first offending one (the arrays are checked when
@@ -206,6 +231,10 @@ impl ZebraZeroConfig {
             "max_tool_angular_speed_rad_s",
             self.max_tool_angular_speed_rad_s,
         )?;
+        self.world_config()
+            .validate()
+            .map_err(ZebraConfigError::World)?;
+        self.cameras.validate().map_err(ZebraConfigError::Cameras)?;
         Ok(())
     }
 

@@ -10,8 +10,13 @@ use deft_framework::form::{Documented, FormError, ItemDoc, PlantForm, Seg};
 use deft_framework::{Plant, SampleRate};
 
 use super::arm::N_JOINTS;
+use super::cameras::CamerasForm;
 use super::config::{ZebraZeroConfig, zebra_tactile_array};
 use super::plant::ZebraZeroPlant;
+use super::world::ZebraObjectForm;
+use super::world::form::{
+    FloppyForm, HumanForm, PenForm, PlateForm, RandomForm, RodForm, WaypointForm, WaypointsForm,
+};
 use crate::form_time::{period, physics_step};
 
 deft_framework::form! {
@@ -53,6 +58,10 @@ deft_framework::form! {
         /// Fastest tool turn the host accepts, rad/s.
         #[check(positive)]
         max_angular_speed: f64 = 1.5,
+        /// The object of the experiment (`None`: free space).
+        object: Option<ZebraObjectForm> = None,
+        /// The stereo cameras and their feature tracker.
+        cameras: CamerasForm = CamerasForm::default(),
     }
 }
 
@@ -278,6 +287,13 @@ impl ZebraZeroForm {
         }
         c.max_tool_speed_m_s = self.max_speed;
         c.max_tool_angular_speed_rad_s = self.max_angular_speed;
+        if let Some(object) = &self.object {
+            c.world.object = Some(object.config().map_err(|e| e.under(Seg::Field("object")))?);
+        }
+        c.cameras = self
+            .cameras
+            .config()
+            .map_err(|e| e.under(Seg::Field("cameras")))?;
         Ok(c)
     }
 }
@@ -295,6 +311,15 @@ impl PlantForm for ZebraZeroForm {
         TipsForm::DOC,
         WristForm::DOC,
         ForceFloatForm::DOC,
+        RodForm::DOC,
+        PlateForm::DOC,
+        PenForm::DOC,
+        FloppyForm::DOC,
+        HumanForm::DOC,
+        WaypointsForm::DOC,
+        WaypointForm::DOC,
+        RandomForm::DOC,
+        CamerasForm::DOC,
     ];
 
     fn build(&self) -> Result<Box<dyn Plant>, FormError> {

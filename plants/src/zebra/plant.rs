@@ -1,18 +1,23 @@
-//! [`ZebraZeroPlant`]: the arm, the gripper, the fingertips' arrays and the wrist
-//! sensor behind the [`Plant`] trait, in free space.
+//! [`ZebraZeroPlant`]: the arm, the gripper, the fingertips' arrays, the wrist
+//! sensor, the world and the stereo cameras behind the [`Plant`] trait.
 
-use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{
+    Isometry3, Matrix3, Point3, Rotation3, Translation3, UnitQuaternion, Vector3, Vector6,
+};
 
 use deft_framework::{
-    Axis, AxisSet, AxisVector, Command, ContactPoint, ControlMode, GroundTruth, ModeKind, ModeSet,
-    N_FINGERS, Nanos, Percepts, Plant, PlantSpec, SafetyLimits, SensorKind, SensorSpec,
+    Axis, AxisSet, AxisVector, Command, ContactPoint, ControlMode, Feature, GroundTruth, ModeKind,
+    ModeSet, N_FEATURES, N_FINGERS, Nanos, Percepts, Plant, PlantSpec, SafetyLimits, SensorKind,
+    SensorSpec,
 };
 
 use super::arm::{Arm, ArmKinematics, JointVector, N_JOINTS};
+use super::cameras::StereoTracker;
 use super::config::{ZebraConfigError, ZebraZeroConfig};
 use super::gripper::ScrewGripper;
-use super::interface::{FingertipPose, TipLoad};
+use super::interface::{FingertipPose, Occluder, OccluderShape, Occluders, TipLoad};
 use super::sensors::ZebraSensors;
+use super::world::ZebraWorld;
 use super::wrist::WristSensor;
 use crate::noise::quantise;
 use crate::sensors::tactile::{TactileArray, TactileSensor};
@@ -20,7 +25,9 @@ use crate::sensors::tactile::{TactileArray, TactileSensor};
 /// The Zebra-Zero of §4.3.1: a six-joint arm velocity-controlled in the tool frame
 /// through joint servos with friction and backlash, a screw-driven parallel-jaw
 /// gripper, two cylindrical fingertips with 8×8 tactile arrays on long cables, and a
-/// wrist force/torque sensor.
+/// wrist force/torque sensor; the world of §4.3 (its object, touched by the fingertips)
+/// and two calibrated cameras whose tracker follows the gripper's and the object's
+/// features, hidden by the gripper, the human hand or the object's mount.
 ///
 /// Each control period (the host, 100 Hz) the commanded tool twist — plus, in
 /// force-float mode, the admittance of the wrist wrench on the floating axes — is
@@ -29,8 +36,8 @@ use crate::sensors::tactile::{TactileArray, TactileSensor};
 /// joints through the Jacobian transpose and on the screw through the jaws; the
 /// drives, the gripper and the sensors advance.
 ///
-/// It runs in free space: the world is not attached yet, so the loads are the
-/// [applied loads](ZebraZeroPlant::set_applied_loads), zero unless a test sets them.
+/// Besides the world's loads, [applied loads](ZebraZeroPlant::set_applied_loads) (zero
+/// unless a test sets them) act on the fingertips.
 #[derive(Clone, Debug)]
 pub struct ZebraZeroPlant {
     config: ZebraZeroConfig,
@@ -45,7 +52,23 @@ pub struct ZebraZeroPlant {
     time_ns: Nanos,
     next_control_ns: Nanos,
     tool_velocity_in_base_m_s: Vector3<f64>,
+    world: ZebraWorld,
+    tracker: StereoTracker,
+    occluders: Occluders,
 }
+
+/// Where the gripper's tracked features sit on it, tool frame, m: the set-point at the
+/// tool origin (§4.3.1: "a setpoint is computed in each camera"), the tool line along
+/// the approach axis from 4 cm behind it (just in front of the palm) to the set-point.
+const TOOL_LINE_START_IN_TOOL_M: Vector3<f64> = Vector3::new(0.0, 0.0, -0.04);
+
+/// The gripper's palm as an occluder: a block behind the fingertips, tool frame (half
+/// extents and centre, m). The fingertips themselves occlude as capsules along their
+/// axes.
+const PALM_HALF_EXTENTS_M: Vector3<f64> = Vector3::new(0.03, 0.05, 0.02);
+/// Centre of the palm block in the tool frame, m: its front face 4.5 cm behind the
+/// set-point, so the tool line's points stay in front of it.
+const PALM_CENTRE_IN_TOOL_M: Vector3<f64> = Vector3::new(0.0, 0.0, -0.065);
 
 /// The plant's safety defaults, from its hardware:
 ///
@@ -166,14 +189,24 @@ impl ZebraZeroPlant {
             name: "ZebraZero",
             actuated: AxisSet::ALL,
             modes: ModeSet::of(&[ModeKind::Velocity, ModeKind::ForceFloat]),
-            sensors: specs,
+            sensors: Vec::new(),
             physics_step_ns: config.physics_step_ns,
             control_period_ns: config.control_period_ns,
             up_in_base: Vector3::z(),
             safety: safety_limits(&config),
             max_command: max_command(&config),
         };
+        let world = ZebraWorld::new(&config.world_config()).map_err(ZebraConfigError::World)?;
+        let tracker = StereoTracker::new(&config.cameras).map_err(ZebraConfigError::Cameras)?;
+        specs.push(tracker.spec());
+        let spec = PlantSpec {
+            sensors: specs,
+            ..spec
+        };
         let mut plant = ZebraZeroPlant {
+            world,
+            tracker,
+            occluders: Occluders::new(),
             gripper: ScrewGripper::at_rest(&config.gripper, config.start_opening_m),
             arm,
             sensors,
@@ -247,13 +280,70 @@ impl ZebraZeroPlant {
         self.gripper.opening_m
     }
 
-    /// The world's loads on the fingertips at their true `tips` this physics step: the
-    /// one place the plant takes them from. In free space they are the applied loads
-    /// (zero by default); the integrated plant replaces this with
-    /// `ZebraWorld::step(dt_s, &tips)`.
-    fn world_loads(&mut self, tips: &[FingertipPose; N_FINGERS]) -> [TipLoad; N_FINGERS] {
-        let _ = tips;
-        self.applied_loads
+    /// The world.
+    pub fn world(&self) -> &ZebraWorld {
+        &self.world
+    }
+
+    /// The cameras' tracker.
+    pub fn tracker(&self) -> &StereoTracker {
+        &self.tracker
+    }
+
+    /// The loads on the fingertips at their true `tips` over this physics step of
+    /// `dt_s`: the world's, plus the applied ones. The one place the plant takes them
+    /// from.
+    fn world_loads(
+        &mut self,
+        tips: &[FingertipPose; N_FINGERS],
+        dt_s: f64,
+    ) -> [TipLoad; N_FINGERS] {
+        let mut loads = self.world.step(self.time_ns, dt_s, tips);
+        for (load, applied) in loads.iter_mut().zip(&self.applied_loads) {
+            load.force_on_tip_n += applied.force_on_tip_n;
+            load.torque_on_tip_nm += applied.torque_on_tip_nm;
+            if load.contact.is_none() {
+                load.contact = applied.contact;
+            }
+        }
+        loads
+    }
+
+    /// Lets the cameras' tracker take a frame if one is due: the gripper's features
+    /// where the true tool puts them, the object's where the world has them, hidden by
+    /// the fingertips, the palm and the world's occluders.
+    fn track(&mut self) {
+        let tool = self.arm.tool_in_base();
+        let object = self.world.features();
+        let mut points: [Option<Point3<f64>>; N_FEATURES] = [None; N_FEATURES];
+        let on_tool = |p: Vector3<f64>| Some(tool * Point3::from(p));
+        points[Feature::Setpoint.index()] = on_tool(Vector3::zeros());
+        points[Feature::ToolLineStart.index()] = on_tool(TOOL_LINE_START_IN_TOOL_M);
+        points[Feature::ToolLineEnd.index()] = on_tool(Vector3::zeros());
+        points[Feature::GraspPoint.index()] = object.grasp_point;
+        if let Some([start, end]) = object.edge {
+            points[Feature::EdgeStart.index()] = Some(start);
+            points[Feature::EdgeEnd.index()] = Some(end);
+        }
+        self.occluders.clear();
+        let half_length_m = 0.5 * self.config.world.fingertip.length_m;
+        for tip in &self.tips {
+            self.occluders.push(Occluder {
+                shape: OccluderShape::Capsule {
+                    half_height_m: half_length_m,
+                    radius_m: self.config.tip_radius_m(),
+                },
+                pose_in_base: tip.tip_in_base,
+            });
+        }
+        self.occluders.push(Occluder {
+            shape: OccluderShape::Cuboid {
+                half_extents_m: PALM_HALF_EXTENTS_M,
+            },
+            pose_in_base: tool * Translation3::from(PALM_CENTRE_IN_TOOL_M),
+        });
+        self.world.occluders(&mut self.occluders);
+        self.tracker.step(self.time_ns, &points, &self.occluders);
     }
 
     /// The host's control step: the twist it resolves into joint rates.
@@ -307,7 +397,7 @@ impl ZebraZeroPlant {
         let rate = self.gripper.opening_rate_m_s(&self.config.gripper);
         self.tips = fingertip_poses(&tool, &v, &w, self.gripper.opening_m, rate, radius);
         let tips = self.tips;
-        self.loads = self.world_loads(&tips);
+        self.loads = self.world_loads(&tips, dt_s);
         // The loads as one wrench at the tool origin, base frame.
         let mut force_n = Vector3::zeros();
         let mut torque_nm = Vector3::zeros();
@@ -347,6 +437,7 @@ impl ZebraZeroPlant {
         self.wrist
             .step(self.time_ns, dt_s, &contact, &tool_now, &acceleration);
         self.sample();
+        self.track();
     }
 
     /// Lets the tool and tactile channels sample.
@@ -381,10 +472,13 @@ impl Plant for ZebraZeroPlant {
         self.tips = fingertip_poses(&tool, &zero, &zero, self.gripper.opening_m, 0.0, radius);
         self.wrist.reset(seed, &tool);
         self.sensors.reset(seed);
+        self.world.reset(seed);
+        self.tracker.reset(seed);
         // Sample at time 0, so the first control tick already sees every sensor.
         self.wrist
             .step(0, 0.0, &Vector6::zeros(), &tool, &Vector3::zeros());
         self.sample();
+        self.track();
     }
 
     fn advance(&mut self, command: &Command, until_ns: Nanos) {
@@ -399,6 +493,7 @@ impl Plant for ZebraZeroPlant {
         percepts.time_ns = self.time_ns;
         self.sensors.sense(percepts);
         percepts.wrist = self.wrist.read();
+        percepts.vision = self.tracker.read();
     }
 
     fn ground_truth(&self) -> GroundTruth {
@@ -419,6 +514,12 @@ impl Plant for ZebraZeroPlant {
                 axial_m: contact.axial_m,
                 tangential_force_n: contact.shear_arc_n,
             });
+        }
+        // With an object, the world's account is the truth (it also knows the object's
+        // pose, the torque on it and its mount); the loads above cover the applied
+        // loads of a plant in free space.
+        if self.world.config().object.is_some() {
+            self.world.truth(&mut truth);
         }
         truth
     }

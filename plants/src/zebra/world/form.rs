@@ -17,7 +17,7 @@
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
 use deft_framework::form::check::{non_negative, positive};
-use deft_framework::form::{Documented, FormError, ItemDoc, Seg};
+use deft_framework::form::{FormError, Seg};
 
 use super::config::{
     FloppyConfig, HumanConfig, HumanPath, MAX_WAYPOINTS, ObjectConfig, PenConfig, PlateConfig,
@@ -291,18 +291,6 @@ deft_framework::form_enum! {
         Floppy(FloppyForm),
     }
 }
-
-/// Every part an `object:` field can hold, for the plant form's `PARTS` (`deft list`).
-pub const OBJECT_PARTS: &[ItemDoc] = &[
-    RodForm::DOC,
-    PlateForm::DOC,
-    PenForm::DOC,
-    FloppyForm::DOC,
-    HumanForm::DOC,
-    WaypointsForm::DOC,
-    WaypointForm::DOC,
-    RandomForm::DOC,
-];
 
 fn vector(v: &(f64, f64, f64)) -> Vector3<f64> {
     Vector3::new(v.0, v.1, v.2)
