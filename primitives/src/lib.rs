@@ -5,7 +5,9 @@
 //! - [`motion`]: kinematic servoing of the tool frame from its sensed pose (the robot
 //!   as a velocity-controlled integrator, §4.2.1).
 //! - [`grasp`]: the force-feedback grasp primitives of §4.2.2 (eq 4.3–4.5) on the
-//!   fingers' normal-force channel.
+//!   fingers' normal-force channel, and the force-float grasp baseline of §4.3.2.
+//! - [`reorient`]: the tactile orientation primitives of §4.2.2–§4.4 (feed-forward
+//!   reorient, the sensor-space primitive of eq 4.6, rolling about the contact).
 //! - [`detect`]: contact, break-of-contact and slip detectors (§2.3–2.4).
 //! - [`stiffness`]: hold, move, rotate and release a grasped object under Cartesian
 //!   object stiffness control (§5.2).
@@ -25,6 +27,7 @@ pub mod grasp;
 pub mod measure;
 pub mod motion;
 pub mod perception;
+pub mod reorient;
 pub mod stiffness;
 
 #[cfg(test)]
@@ -32,10 +35,13 @@ mod form_testing;
 
 pub use grasp::{
     IncreaseGraspForce, IncreaseGraspForceForm, MakeContact, MakeContactForm, MakeTwoFingerContact,
-    MakeTwoFingerContactForm,
+    MakeTwoFingerContactForm, ServoFloat, ServoFloatForm,
 };
 pub use measure::{LineYaw, LineYawForm, Measurand, Measure, MeasureForm};
 pub use motion::{MoveTo, MoveToForm, StayOnLine, StayOnLineForm, TurnTo, TurnToForm};
+pub use reorient::{
+    Reorient, ReorientForm, RollAboutContact, RollAboutContactForm, SensorSpace, SensorSpaceForm,
+};
 pub use stiffness::{
     HoldObject, HoldObjectForm, MoveObject, MoveObjectForm, Release, ReleaseForm, RotateObjectTo,
     RotateObjectToForm, StiffnessForm,

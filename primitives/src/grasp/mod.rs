@@ -9,16 +9,19 @@
 
 mod increase_grasp_force;
 mod make_contact;
+mod servo_float;
 mod two_finger_contact;
 
 pub use increase_grasp_force::{IncreaseGraspForce, IncreaseGraspForceForm};
 pub use make_contact::{MakeContact, MakeContactForm};
+pub use servo_float::{ServoFloat, ServoFloatForm};
+pub(crate) use two_finger_contact::two_finger_rates;
 pub use two_finger_contact::{MakeTwoFingerContact, MakeTwoFingerContactForm};
 
 use deft_framework::{N_FINGERS, Percepts};
 
 /// Both fingers' latest normal forces, N, once both have delivered a sample.
-fn finger_forces(percepts: &Percepts) -> Option<[f64; N_FINGERS]> {
+pub(crate) fn finger_forces(percepts: &Percepts) -> Option<[f64; N_FINGERS]> {
     let f0 = percepts.fingers[0].contact_force_n?.value;
     let f1 = percepts.fingers[1].contact_force_n?.value;
     Some([f0, f1])

@@ -64,13 +64,21 @@ impl Node for MakeTwoFingerContact {
             return Status::Running;
         };
         let form = &self.form;
-        let c0 = form.gain * (form.force - f0);
-        let c1 = form.gain * (form.force - f1);
-        effort.push_axis(Axis::Vy, (c1 - c0) / 2.0);
-        effort.push_axis(Axis::Grip, -(c0 + c1));
+        let (vy, grip) = two_finger_rates(form.force, form.gain, [f0, f1]);
+        effort.push_axis(Axis::Vy, vy);
+        effort.push_axis(Axis::Grip, grip);
         let met = |f: f64| (f - form.force).abs() <= form.tolerance;
         Status::done_if(met(f0) && met(f1))
     }
+}
+
+/// Eq 4.3–4.4: the tool's `vy` and the `grip` rate, m/s, that close each finger at
+/// `cᵢ = gain · (force − Fᵢ)` (see [`crate::grasp`] for the signs). Shared with the
+/// sensor-space primitive, which runs the same law beside its rotation.
+pub(crate) fn two_finger_rates(force: f64, gain: f64, [f0, f1]: [f64; 2]) -> (f64, f64) {
+    let c0 = gain * (force - f0);
+    let c1 = gain * (force - f1);
+    ((c1 - c0) / 2.0, -(c0 + c1))
 }
 
 #[cfg(test)]
