@@ -38,11 +38,11 @@
 //!
 //! `tests::both_fingers_see_the_objects_rotation_about_tool_x` checks this derivation.
 
-mod reorient;
+mod feed_forward;
 mod roll_about_contact;
 mod sensor_space;
 
-pub use reorient::{Reorient, ReorientForm};
+pub use feed_forward::{Reorient, ReorientForm};
 pub use roll_about_contact::{RollAboutContact, RollAboutContactForm, contact_point_in_tool_m};
 pub use sensor_space::{SensorSpace, SensorSpaceForm};
 

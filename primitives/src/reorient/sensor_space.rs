@@ -83,15 +83,21 @@ impl Node for SensorSpace {
     fn tick(&mut self, ctx: &TickContext, effort: &mut Effort) -> Status {
         let form = &self.form;
         let forces = finger_forces(ctx.percepts).filter(|f| f.iter().all(|x| x.is_finite()));
-        let Some(forces) = forces else {
+        let phi = super::object_angle_rad(ctx.percepts, form.threshold);
+        let rates = forces.map(|forces| {
+            let (vy, grip) = two_finger_rates(form.force, form.gain, forces);
+            let wx = phi.map_or(0.0, |phi| form.angle_gain * (phi - form.angle));
+            (forces, vy, wx, grip)
+        });
+        // Finite fields can still multiply past f64's range (a gain of 1e300): such a
+        // command is held, never sent.
+        let rates = rates.filter(|&(_, vy, wx, grip)| (vy + wx + grip).is_finite());
+        let Some((forces, vy, wx, grip)) = rates else {
             effort.push_axis(Axis::Vy, 0.0);
             effort.push_axis(Axis::Wx, 0.0);
             effort.push_axis(Axis::Grip, 0.0);
             return Status::Running;
         };
-        let (vy, grip) = two_finger_rates(form.force, form.gain, forces);
-        let phi = super::object_angle_rad(ctx.percepts, form.threshold);
-        let wx = phi.map_or(0.0, |phi| form.angle_gain * (phi - form.angle));
         effort.push_axis(Axis::Vy, vy);
         effort.push_axis(Axis::Wx, wx);
         effort.push_axis(Axis::Grip, grip);
@@ -223,6 +229,15 @@ mod tests {
             let (s, status) = solve(&mut h, &p);
             assert_eq!((s, status), ([0.0; 3], Status::Running));
         }
+        // Gains that overflow the command: held, not sent.
+        let huge = SensorSpaceForm {
+            angle_gain: 1e300,
+            angle: -1e300,
+            ..SensorSpaceForm::default()
+        };
+        let mut huge = Harness::new(SensorSpace::new(huge), 10_000_000);
+        let p = with_frames([Some(row_frame(5, 0.2)), Some(row_frame(5, 0.2))]);
+        assert_eq!(solve(&mut huge, &p), ([0.0; 3], Status::Running));
         // Forces but no located contact: the forces servo, wx holds.
         let mut p = Percepts::default();
         p.fingers[0].contact_force_n = fresh(0.0);

@@ -94,7 +94,9 @@ impl Node for Reorient {
         };
         let remaining = goal - self.turned_rad;
         let dt = ctx.period_s();
-        if remaining == 0.0 || !(dt > 0.0) {
+        // `dt` comes from a whole number of nanoseconds: never NaN, zero only for a
+        // zero period, which cannot integrate.
+        if remaining == 0.0 || dt <= 0.0 {
             effort.push_axis(Axis::Wx, 0.0);
             return Status::done_if(remaining == 0.0);
         }
