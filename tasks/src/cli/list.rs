@@ -23,6 +23,23 @@ fn ron_default(default: &str) -> String {
             };
             format!("{name}() (all defaults)")
         }
+        // A list of enum values (`vec![Axis::Vy, Axis::Wx]`) as a file writes it:
+        // `[vy, wx]` for the axes, which files write in lower case.
+        d if d.starts_with("vec![") && d.ends_with(']') => {
+            let items = d["vec![".len()..d.len() - 1]
+                .split(',')
+                .map(|item| {
+                    let item = item.trim();
+                    let name = item.rsplit("::").next().unwrap_or(item);
+                    if item.starts_with("Axis::") {
+                        name.to_lowercase()
+                    } else {
+                        name.to_owned()
+                    }
+                })
+                .collect::<Vec<_>>();
+            format!("[{}]", items.join(", "))
+        }
         // A nested form at its own defaults (`ForceSensorForm::default()`).
         d if d.ends_with("::default()") => "(every field at its default)".into(),
         d => d.rsplit("::").next().unwrap_or(d).into(),
