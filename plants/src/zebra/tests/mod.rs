@@ -7,3 +7,4 @@ mod gripper;
 mod kinematics;
 mod plant;
 mod support;
+mod world_plant;
