@@ -9,6 +9,8 @@
 //! - [`detect`]: contact, break-of-contact and slip detectors (§2.3–2.4).
 //! - [`stiffness`]: hold, move, rotate and release a grasped object under Cartesian
 //!   object stiffness control (§5.2).
+//! - [`vision`]: the visual feedback primitives of §4.2.1 (point-to-point, point-to-line,
+//!   line-to-line) on the stereo image Jacobian (eq 4.1–4.2).
 //! - [`measure`]: nodes that store what they measure for later nodes (`into:`).
 //! - [`analysis`]: the thesis's analysis formulas as functions (§2 transients; §5
 //!   fingertip gain, orientation uncertainty, stiffness error, insertion).
@@ -26,6 +28,7 @@ pub mod measure;
 pub mod motion;
 pub mod perception;
 pub mod stiffness;
+pub mod vision;
 
 #[cfg(test)]
 mod form_testing;
@@ -39,4 +42,7 @@ pub use motion::{MoveTo, MoveToForm, StayOnLine, StayOnLineForm, TurnTo, TurnToF
 pub use stiffness::{
     HoldObject, HoldObjectForm, MoveObject, MoveObjectForm, Release, ReleaseForm, RotateObjectTo,
     RotateObjectToForm, StiffnessForm,
+};
+pub use vision::{
+    LineToLine, LineToLineForm, PointToLine, PointToLineForm, PointToPoint, PointToPointForm,
 };

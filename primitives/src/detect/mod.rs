@@ -1,5 +1,7 @@
 //! Detectors that turn percepts into events: contact, break of contact and incipient
-//! slip (§2.3–2.4), for the phase machine's transitions and guards.
+//! slip (§2.3–2.4), and from vision the servo's settling ([`VisionSettled`], the
+//! hand-over of §4.3.3) and a feature's occlusion ([`Occluded`]), for the phase
+//! machine's transitions and guards.
 //!
 //! Every detector here is a *level* detector, like the framework's `ForceAbove`: it
 //! answers "is the event's condition true now?" on every tick, and the phase machine
@@ -39,16 +41,19 @@ mod debounce;
 mod fingers;
 mod force_settled;
 mod form;
+mod occluded;
 mod signal;
 mod slip;
 mod strips;
 mod tracker;
+mod vision_settled;
 
 pub use break_contact::{BREAK_CONTACT, BreakContact, BreakContactForm};
 pub use contact::{CONTACT, Contact, ContactForm};
 pub use debounce::{Debounce, DebounceCounter};
 pub use fingers::{FingerChoice, Fingers};
 pub use force_settled::{FORCE_SETTLED, ForceSettled, ForceSettledForm};
+pub use occluded::{OCCLUDED, Occluded, OccludedForm};
 pub use signal::{
     ContactSignal, Evidence, FingerForceForm, FingertipForceForm, SignalChoice, StressRateForm,
     TactileSumForm, WristForceForm,
@@ -56,6 +61,7 @@ pub use signal::{
 pub use slip::{SLIP, Slip, SlipForm};
 pub use strips::{EDGE_STRIPS, StripChoice};
 pub use tracker::ContactTracker;
+pub use vision_settled::{MAX_WINDOW_FRAMES, VISION_SETTLED, VisionSettled, VisionSettledForm};
 
 #[cfg(test)]
 mod script;
