@@ -38,6 +38,9 @@ node_vocabulary! {
         MoveObject(prim::MoveObjectForm),
         RotateObjectTo(prim::RotateObjectToForm),
         Release(prim::ReleaseForm),
+        PointToPoint(prim::PointToPointForm),
+        PointToLine(prim::PointToLineForm),
+        LineToLine(prim::LineToLineForm),
     }
 }
 
@@ -56,6 +59,8 @@ event_vocabulary! {
             BreakContact(detect::BreakContactForm),
             Slip(detect::SlipForm),
             ForceSettled(detect::ForceSettledForm),
+            VisionSettled(detect::VisionSettledForm),
+            Occluded(detect::OccludedForm),
         }
     }
 }

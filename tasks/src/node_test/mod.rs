@@ -5,6 +5,7 @@
 
 mod judge;
 mod percepts;
+mod vision;
 
 pub use judge::{Failure, judge};
 

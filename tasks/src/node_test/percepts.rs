@@ -82,6 +82,7 @@ fn sampling(spec: &ChannelSpec) -> &SamplingSpec {
         ChannelSpec::Strips(c) => &c.sampling,
         ChannelSpec::Tactile(c) => &c.sampling,
         ChannelSpec::TactileContact(c) => &c.sampling,
+        ChannelSpec::Vision(c) => &c.sampling,
     }
 }
 
@@ -187,6 +188,11 @@ fn write(
             }
             p.fingers[usize::from(c.finger)].tactile = stamp(frame, now_ns);
         }
+        ChannelSpec::Vision(c) => {
+            let tool = p.tool.map(|t| t.value.pose_in_base);
+            let frame = super::vision::frame(c, tool, t_s, sigma, noise);
+            p.vision = stamp(frame, now_ns);
+        }
     }
 }
 
@@ -205,6 +211,7 @@ fn mark_stale(p: &mut Percepts, spec: &ChannelSpec) {
         ChannelSpec::Strips(c) => stale(&mut p.fingers[usize::from(c.finger)].stress_rate_v),
         ChannelSpec::Tactile(c) => stale(&mut p.fingers[usize::from(c.finger)].tactile),
         ChannelSpec::TactileContact(c) => stale(&mut p.fingers[usize::from(c.finger)].tactile),
+        ChannelSpec::Vision(_) => stale(&mut p.vision),
     }
 }
 

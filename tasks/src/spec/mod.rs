@@ -20,9 +20,9 @@ pub use fault_class::FaultClass;
 pub use node_test::{
     ChannelSpec, CommandExpectation, CommandWithinExpectation, FingerForceChannel,
     FiresExpectation, ModeExpectation, NodeExpectation, NodeTestSpec, QuietExpectation, RampSpec,
-    SamplingSpec, SignalSpec, SpeedBelowExpectation, StatusExpectation, StepSpec,
+    RigSpec, SamplingSpec, SignalSpec, SpeedBelowExpectation, StatusExpectation, StepSpec,
     StoredExpectation, StripsChannel, TactileChannel, TactileContactChannel, TipWrenchChannel,
-    ToolChannel, WindowSpec, WristChannel,
+    ToolChannel, TrackSpec, VisionChannel, WindowSpec, WristChannel,
 };
 pub use plot::{MarkerSpec, PlotSpec, PlotStyle, SeriesSpec, Source};
 pub use scenario::{ScenarioSpec, TaskSource};

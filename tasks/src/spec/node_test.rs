@@ -5,7 +5,8 @@
 use deft_framework::form::check::{index_below, non_empty, non_negative, positive};
 use deft_framework::form::{FormError, FormValue};
 use deft_framework::{
-    Axis, ModeKind, N_FINGERS, N_STRESS_STRIPS, Status, TACTILE_COLS, TACTILE_ROWS,
+    Axis, Feature, ModeKind, N_CAMERAS, N_FINGERS, N_STRESS_STRIPS, Status, TACTILE_COLS,
+    TACTILE_ROWS,
 };
 use serde::Deserialize;
 
@@ -319,6 +320,74 @@ deft_framework::form! {
     }
 }
 
+deft_framework::form! {
+    /// A stereo rig for a `Vision` channel: two cameras `distance` from `aim` along base
+    /// −x, `baseline` apart along base y, `height` above `aim`, both aimed at it (image
+    /// y towards base −z), 768×494 px with the principal point at the centre. The
+    /// calibration the frame carries is the true one.
+    RigSpec as "Rig" {
+        /// Distance of the cameras from `aim` along base −x, m.
+        #[check(positive)]
+        distance: f64 = 1.0,
+        /// Distance between the cameras, m.
+        #[check(positive)]
+        baseline: f64 = 0.3,
+        /// Height of the cameras above `aim`, m.
+        height: f64 = 0.1,
+        /// Focal length, px (an XC-77 with a 12.5 mm lens: 1136).
+        #[check(positive)]
+        focal_px: f64 = 1136.0,
+        /// The point both cameras look at, base frame, m.
+        aim: (f64, f64, f64) = (0.0, 0.0, 0.0),
+    }
+}
+
+/// `#[check(camera_index)]`: a camera index, if given.
+fn camera_index(name: &'static str, i: &Option<u8>) -> Result<(), FormError> {
+    i.as_ref().map_or(Ok(()), |i| {
+        index_below(N_CAMERAS, "camera", "cameras are 0 (left) and 1 (right)")(name, i)
+    })
+}
+
+deft_framework::form! {
+    /// One tracked feature of a `Vision` channel: its 3-D position over time, in the
+    /// base frame or (`on_tool`) the scripted `Tool`'s frame, projected through both
+    /// cameras; hidden during the `hidden` spans (in `camera`, or both).
+    TrackSpec as "Track" {
+        /// The feature.
+        feature: Feature,
+        /// x, m (base frame, or tool frame with `on_tool`).
+        x: SignalSpec = SignalSpec::Constant(0.0),
+        /// y, m.
+        y: SignalSpec = SignalSpec::Constant(0.0),
+        /// z, m.
+        z: SignalSpec = SignalSpec::Constant(0.0),
+        /// Whether the position is in the tool frame (it moves with the `Tool` channel,
+        /// which must come before this channel; without a tool sample it is not seen).
+        on_tool: bool = false,
+        /// `(from, until)` spans, s, in which it is hidden.
+        hidden: Vec<(f64, f64)> = Vec::new(),
+        /// The camera it is hidden from (0 or 1), or `None`: both.
+        #[check(camera_index)]
+        camera: Option<u8> = None,
+    }
+}
+
+deft_framework::form! {
+    /// The stereo tracker's frames: each `Track`'s position projected through the
+    /// `rig`'s cameras; a feature not tracked, behind a camera or off its image is
+    /// hidden. `sampling`'s noise is in px (on every pixel coordinate); a 30 Hz
+    /// tracker is `every: 0.033`.
+    VisionChannel as "Vision" {
+        /// The cameras.
+        rig: RigSpec = RigSpec::default(),
+        /// The tracked features.
+        features: Vec<TrackSpec>,
+        /// How it is sampled.
+        sampling: SamplingSpec = SamplingSpec::default(),
+    }
+}
+
 deft_framework::form_enum! {
     /// A scripted percept channel.
     ChannelSpec as "channel" {
@@ -329,6 +398,7 @@ deft_framework::form_enum! {
         TipWrench(TipWrenchChannel),
         Strips(StripsChannel),
         Tactile(TactileChannel),
+        Vision(VisionChannel),
     }
 }
 
