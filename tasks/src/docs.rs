@@ -305,6 +305,8 @@ pub fn files() -> Vec<ItemDoc> {
         crate::spec::PlotSpec::DOC,
         crate::spec::NodeTestSpec::DOC,
         crate::spec::SamplingSpec::DOC,
+        crate::spec::RigSpec::DOC,
+        crate::spec::TrackSpec::DOC,
         crate::spec::WindowSpec::DOC,
         crate::analysis::AnalysisSpec::DOC,
         crate::analysis::AnalysisRowSpec::DOC,

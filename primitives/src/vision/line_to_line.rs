@@ -29,9 +29,9 @@ deft_framework::form! {
         /// or `None`: never done.
         #[check(positive_if_set)]
         tolerance: Option<f64> = None,
-        /// Oldest usable vision frame, s.
+        /// Oldest usable vision frame, s (0.15: a 30 Hz tracker has missed two frames).
         #[check(positive)]
-        max_age: f64 = super::sight::DEFAULT_MAX_AGE_S,
+        max_age: f64 = 0.15,
     }
 }
 

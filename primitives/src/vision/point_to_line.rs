@@ -31,9 +31,9 @@ deft_framework::form! {
         /// Also use the tool's rotation (it moves a robot feature off the tool origin).
         /// Off, wx wy wz stay free for another primitive.
         rotate: bool = false,
-        /// Oldest usable vision frame, s.
+        /// Oldest usable vision frame, s (0.15: a 30 Hz tracker has missed two frames).
         #[check(positive)]
-        max_age: f64 = super::sight::DEFAULT_MAX_AGE_S,
+        max_age: f64 = 0.15,
     }
 }
 

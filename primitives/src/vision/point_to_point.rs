@@ -34,9 +34,9 @@ deft_framework::form! {
         /// it is off the tool origin). Off, wx wy wz stay free for another primitive
         /// (§4.2.4's orthogonal combination: vision positions, touch orients).
         rotate: bool = false,
-        /// Oldest usable vision frame, s.
+        /// Oldest usable vision frame, s (0.15: a 30 Hz tracker has missed two frames).
         #[check(positive)]
-        max_age: f64 = super::sight::DEFAULT_MAX_AGE_S,
+        max_age: f64 = 0.15,
     }
 }
 
