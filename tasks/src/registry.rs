@@ -42,6 +42,9 @@ node_vocabulary! {
         MoveObject(prim::MoveObjectForm),
         RotateObjectTo(prim::RotateObjectToForm),
         Release(prim::ReleaseForm),
+        PointToPoint(prim::PointToPointForm),
+        PointToLine(prim::PointToLineForm),
+        LineToLine(prim::LineToLineForm),
     }
 }
 
@@ -60,6 +63,8 @@ event_vocabulary! {
             BreakContact(detect::BreakContactForm),
             Slip(detect::SlipForm),
             ForceSettled(detect::ForceSettledForm),
+            VisionSettled(detect::VisionSettledForm),
+            Occluded(detect::OccludedForm),
         }
     }
 }
