@@ -277,7 +277,7 @@ fn load_scenario_text(name: &str, text: &str) -> Result<(), String> {
 /// Now a located error at the field.
 #[test]
 fn regression_a_nanosecond_physics_step_is_a_located_error_not_a_hang() {
-    for plant in ["PlanarHand", "Integrator", "FingerRig"] {
+    for plant in ["PlanarHand", "Integrator", "FingerRig", "ZebraZero"] {
         let text = format!(
             "Scenario(\n    name: \"s\",\n    plant: {plant}(physics_step: 1e-9),\n    task: Task(name: \"t\", root: Release()),\n    duration: 3.0,\n)"
         );
@@ -314,6 +314,38 @@ fn regression_a_skin_too_thin_for_its_foam_is_a_located_error_not_a_hang() {
     let err = load_scenario_text("thin-skin", text).expect_err("refused");
     assert!(err.contains("skin resonance"), "{err}");
     assert!(err.contains("case.scenario.ron:3:"), "{err}");
+}
+
+/// Found by the CI-sized run when the Zebra-Zero arrived (case 80462): a Zebra-Zero
+/// ticked at 0.2 Hz with a 0.5 s physics step and a floppy disk in a human hand. The
+/// world sub-steps its contacts at 0.125 ms whatever the plant's step, so 300 ticks were
+/// 12 million sub-steps (25 s). The host's rate is now 10–2000 Hz and the step at most
+/// 1 ms (what the arm's drives need anyway); at those bounds the case runs within the
+/// harness's limits.
+#[test]
+fn regression_a_zebra_zero_ticked_at_0_2_hz_is_a_located_error_and_10_hz_runs_in_time() {
+    let case_80462 = |rate: &str, step: &str| {
+        format!(
+            "Scenario(name: \"b\",\n    plant: ZebraZero(arm: Arm(link_friction: (0.0, 0), gear_stiffness: (2.0, 0.005)), control_rate_hz: {rate}, physics_step: {step}, max_angular_speed: 100.0, object: Floppy()),\n    task: Task(name: \"lift\", root: PointToLine(gain: 5e-324, line: (ToolLineStart, EdgeEnd), tolerance: None, rotate: true, max_age: 1000.0)), seed: 2, duration: 4294967296, fails_under: [GripperStall, NanSamples, Latency], plots: [])"
+        )
+    };
+    let err = load_scenario_text("zebra-slow", &case_80462("0.2", "0.0005")).expect_err("rate");
+    assert!(err.contains("at least 10 Hz"), "{err}");
+    assert!(err.contains("case.scenario.ron:2:"), "{err}");
+    let err = load_scenario_text("zebra-step", &case_80462("100.0", "0.5")).expect_err("step");
+    assert!(err.contains("at most 0.001"), "{err}");
+    let case = Case {
+        kind: fuzz::Kind::Scenario,
+        dir: String::new(),
+        bytes: case_80462("10.0", "0.001").into_bytes(),
+        origin: "regression".into(),
+    };
+    let verdict = harness("zebra-bounds")
+        .0
+        .check(&case)
+        .expect("scratch write");
+    assert!(verdict.accepted && verdict.ran, "{verdict:?}");
+    assert!(verdict.findings.is_empty(), "{:?}", verdict.findings);
 }
 
 /// Found by the long fuzz run (case 80656 of seed 4166): a task whose two stored-value

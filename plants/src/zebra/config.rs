@@ -123,6 +123,10 @@ pub struct ZebraZeroConfig {
     /// Resolution of the joint encoders at the output, rad (≥ 0, 0: exact). Default
     /// 3.1·10⁻⁵: 2000 counts per motor turn through 100:1.
     pub encoder_resolution_rad: f64,
+    /// Unloaded scans the tactile interface averages to zero each array at the start
+    /// of a run (0: no tare; see [`super::sensors`]). Default 16: the zero's own noise
+    /// is then a quarter of one scan's.
+    pub tactile_tare_scans: usize,
     /// Physics step, ns. Default 0.5 ms: the stiffest drive mode (≈ 150 Hz) is
     /// resolved with 13 steps per cycle.
     pub physics_step_ns: Nanos,
@@ -155,6 +159,7 @@ impl Default for ZebraZeroConfig {
             wrist: WristConfig::default(),
             force_float: ForceFloatConfig::default(),
             encoder_resolution_rad: 2.0 * std::f64::consts::PI / 200_000.0,
+            tactile_tare_scans: 16,
             physics_step_ns: 500_000,
             control_period_ns: 10_000_000,
             max_tool_speed_m_s: 0.3,
@@ -212,11 +217,32 @@ impl ZebraZeroConfig {
         non_negative("force_float.force_dead_band_n", f.force_dead_band_n)?;
         non_negative("force_float.torque_dead_band_nm", f.torque_dead_band_nm)?;
         non_negative("encoder_resolution_rad", self.encoder_resolution_rad)?;
+        if self.tactile_tare_scans > 1000 {
+            reject(
+                "tactile_tare_scans",
+                self.tactile_tare_scans,
+                "must be at most 1000",
+            )?;
+        }
         if self.physics_step_ns == 0 {
             reject(
                 "physics_step_ns",
                 self.physics_step_ns,
                 "must be greater than 0",
+            )?;
+        }
+        if self.physics_step_ns > 1_000_000 {
+            reject(
+                "physics_step_ns",
+                self.physics_step_ns,
+                "must be at most 1 ms (the stiffest drive mode needs several steps per cycle)",
+            )?;
+        }
+        if self.control_period_ns > 100_000_000 {
+            reject(
+                "control_period_ns",
+                self.control_period_ns,
+                "must be at most 100 ms (10 Hz: the host must follow its 30 Hz vision)",
             )?;
         }
         if self.control_period_ns < self.physics_step_ns {

@@ -46,11 +46,13 @@ deft_framework::form! {
         /// The force-float mode's admittance: `Sfloat(...)`.
         force_float: ForceFloatForm = ForceFloatForm::default(),
         /// Control rate: how often the host resolves the command and the task is
-        /// ticked, Hz.
-        #[check(positive)]
+        /// ticked, Hz (10–2000: slower than 10 Hz the host could not follow its own
+        /// 30 Hz vision).
+        #[check(host_rate)]
         control_rate_hz: f64 = 100.0,
-        /// Physics step, s.
-        #[check(positive)]
+        /// Physics step, s (at most 0.001: the stiffest drive mode, ≈ 150 Hz, needs
+        /// several steps per cycle to be integrated stably and accurately).
+        #[check(physics_step_bound)]
         physics_step: f64 = 0.0005,
         /// Fastest tool speed the host accepts, m/s.
         #[check(positive)]
@@ -141,6 +143,10 @@ deft_framework::form! {
         /// Scan rate, Hz (the frame is delivered one scan later).
         #[check(positive)]
         scan_rate_hz: f64 = 30.0,
+        /// Unloaded scans averaged to zero each array at the start of a run (0: the
+        /// arrays are not zeroed, and their drift since calibration reads as force).
+        #[check(tare_count)]
+        tare_scans: u32 = 16,
     }
 }
 
@@ -194,6 +200,33 @@ fn self_locking(name: &'static str, x: &f64) -> Result<(), FormError> {
 }
 
 /// A capacitance ratio: in (0, 1].
+fn host_rate(name: &'static str, x: &f64) -> Result<(), FormError> {
+    positive(name, x)?;
+    if *x < 10.0 {
+        return Err(FormError::new(format!(
+            "`{name}` must be at least 10 Hz, got {x}"
+        )));
+    }
+    at_most(2000.0)(name, x)
+}
+
+fn physics_step_bound(name: &'static str, x: &f64) -> Result<(), FormError> {
+    positive(name, x)?;
+    at_most(0.001)(name, x)
+}
+
+/// Most unloaded scans a tare may average (more would only stall the start).
+const MAX_TARE_SCANS: u32 = 1000;
+
+fn tare_count(name: &'static str, n: &u32) -> Result<(), FormError> {
+    if *n > MAX_TARE_SCANS {
+        return Err(FormError::new(format!(
+            "`{name}` must be at most {MAX_TARE_SCANS}, got {n}"
+        )));
+    }
+    Ok(())
+}
+
 fn gain_factor(name: &'static str, x: &f64) -> Result<(), FormError> {
     positive(name, x)?;
     at_most(1.0)(name, x)
@@ -260,6 +293,7 @@ impl ZebraZeroForm {
         let t = &self.tips;
         c.tactile = zebra_tactile_array(t.cable_gain_factor, t.noise);
         c.tactile.scan_rate_hz = t.scan_rate_hz;
+        c.tactile_tare_scans = t.tare_scans as usize;
         c.tactile.latency_s = 1.0 / t.scan_rate_hz;
         let w = &self.wrist;
         c.wrist.rate = SampleRate {

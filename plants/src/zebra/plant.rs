@@ -177,7 +177,12 @@ impl ZebraZeroPlant {
             TactileSensor::with_array(array.clone(), 1, 0)?,
             TactileSensor::with_array(array, 2, 0)?,
         ];
-        let sensors = ZebraSensors::new(config.tool_rate(), config.encoder_resolution_rad, tactile);
+        let sensors = ZebraSensors::new(
+            config.tool_rate(),
+            config.encoder_resolution_rad,
+            tactile,
+            config.tactile_tare_scans,
+        );
         let arm = Arm::new(config.arm, &config.start_rad);
         let wrist = WristSensor::new(&config.wrist, &arm.tool_in_base());
         let mut specs = sensors.specs();

@@ -14,6 +14,13 @@
 //! - **Finger force** ([`deft_framework::SensorKind::FingerForce`]): the sum of the
 //!   array's calibrated frame (§4.2.2: "the array sensors' readings are summed to find
 //!   F_i"), at the array's rate and with its stamp.
+//! - **Tare**: at the start of a run the tactile interface averages `tare_scans`
+//!   unloaded scans and subtracts that zero from every frame, as one zeroes an
+//!   instrument before a trial (Fig 4.6 reads flat until contact). Without it, the
+//!   arrays' drift since their calibration (a few mV per taxel, doubled in pascals by
+//!   the long cables' halved gain) sums over 64 taxels to a few tenths of a newton of
+//!   force at rest — more than the 0.05 N a contact is detected at. What the tare
+//!   cannot remove is the noise of each scan and any drift after it.
 
 use nalgebra::Isometry3;
 
@@ -24,7 +31,7 @@ use deft_framework::{
 
 use super::interface::TipContact;
 use crate::noise::quantise;
-use crate::sensors::tactile::{TactileContact, TactileSensor};
+use crate::sensors::tactile::{TactileContact, TactileSensor, TaxelMap};
 
 /// Noise stream of the tactile arrays; finger 1 XORs in 1.
 const TACTILE_STREAM: u64 = 0x5A45_4210;
@@ -35,20 +42,28 @@ pub struct ZebraSensors {
     tool: SampledChannel<ToolState>,
     tactile: Box<[TactileSensor; N_FINGERS]>,
     encoder_resolution_rad: f64,
+    tare_scans: usize,
+    /// Each array's zero, taken at reset, Pa.
+    tare_pa: [TaxelMap; N_FINGERS],
 }
 
 impl ZebraSensors {
     /// The channels: the tool at `tool_rate`, encoders quantised to
-    /// `encoder_resolution_rad`, and the two arrays.
+    /// `encoder_resolution_rad`, and the two arrays, zeroed on `tare_scans` unloaded
+    /// scans at each reset (0: never zeroed).
     pub fn new(
         tool_rate: SampleRate,
         encoder_resolution_rad: f64,
         tactile: [TactileSensor; N_FINGERS],
+        tare_scans: usize,
     ) -> Self {
         ZebraSensors {
             tool: SampledChannel::new(tool_rate),
             tactile: Box::new(tactile),
             encoder_resolution_rad,
+            tare_scans,
+            tare_pa: [[[0.0; deft_framework::TACTILE_COLS]; deft_framework::TACTILE_ROWS];
+                N_FINGERS],
         }
     }
 
@@ -86,6 +101,18 @@ impl ZebraSensors {
         self.tool.reset();
         for (i, array) in self.tactile.iter_mut().enumerate() {
             array.reset(seed ^ (TACTILE_STREAM | i as u64));
+            let mut zero = [[0.0; deft_framework::TACTILE_COLS]; deft_framework::TACTILE_ROWS];
+            for _ in 0..self.tare_scans {
+                let scan = array.scan(&[]);
+                for (z, p) in zero
+                    .iter_mut()
+                    .flatten()
+                    .zip(scan.pressure_pa.iter().flatten())
+                {
+                    *z += p / self.tare_scans as f64;
+                }
+            }
+            self.tare_pa[i] = zero;
         }
     }
 
@@ -120,8 +147,15 @@ impl ZebraSensors {
     /// Writes the held samples into `percepts` (the wrist's is the plant's).
     pub fn sense(&mut self, percepts: &mut Percepts) {
         percepts.tool = self.tool.read();
-        for (finger, array) in percepts.fingers.iter_mut().zip(self.tactile.iter_mut()) {
-            let frame = array.read();
+        let arrays = self.tactile.iter_mut().zip(&self.tare_pa);
+        for (finger, (array, tare)) in percepts.fingers.iter_mut().zip(arrays) {
+            let frame = array.read().map(|mut s| {
+                let pressures = s.value.pressure_pa.iter_mut().flatten();
+                for (p, zero) in pressures.zip(tare.iter().flatten()) {
+                    *p -= zero;
+                }
+                s
+            });
             finger.tactile = frame;
             finger.contact_force_n = frame.map(|s| Stamped {
                 value: s.value.total_force_n(),

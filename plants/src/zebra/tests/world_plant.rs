@@ -91,3 +91,38 @@ fn the_tracker_sees_the_set_point_and_the_rods_end_where_they_are() {
     let relative = (grasp - set_point) - (Point3::from(rod.free_end_in_base_m) - tool);
     assert!(relative.norm() < 0.005, "{relative}");
 }
+
+/// The arrays' summed force with nothing touching them, per finger, after 0.5 s.
+fn force_at_rest_n(config: &ZebraZeroConfig, seed: u64) -> [f64; 2] {
+    let mut p = plant(config.clone());
+    p.reset(seed);
+    run(&mut p, &command(Axis::Grip, 0.0), 0.5);
+    let mut percepts = Percepts::default();
+    p.sense(&mut percepts);
+    percepts
+        .fingers
+        .map(|f| f.contact_force_n.expect("array sum").value)
+}
+
+#[test]
+fn the_tare_zeroes_the_arrays_drift_and_without_it_the_drift_reads_as_contact() {
+    let tared = ZebraZeroConfig::default();
+    let untared = ZebraZeroConfig {
+        tactile_tare_scans: 0,
+        ..ZebraZeroConfig::default()
+    };
+    let mut worst_tared: f64 = 0.0;
+    let mut worst_untared: f64 = 0.0;
+    for seed in 1..=5 {
+        for f in force_at_rest_n(&tared, seed) {
+            worst_tared = worst_tared.max(f.abs());
+        }
+        for f in force_at_rest_n(&untared, seed) {
+            worst_untared = worst_untared.max(f.abs());
+        }
+    }
+    // Tared, what is left is each scan's noise summed over 64 taxels (≈ 0.015 N, so
+    // a worst of 5 seeds × 2 fingers near 3σ); untared, the drift since calibration.
+    assert!(worst_tared < 0.1, "tared: {worst_tared} N");
+    assert!(worst_untared > 0.2, "untared: {worst_untared} N");
+}
