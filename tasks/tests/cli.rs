@@ -216,6 +216,57 @@ fn a_sensor_the_plant_lacks() {
     );
 }
 
+/// A chapter-4 task (vision, then touch, then force-float) checks clean against the
+/// Zebra-Zero; against the integrator, which has no cameras, it is refused at the
+/// vision primitive's line and column.
+#[test]
+fn a_chapter_4_task_checks_against_the_zebra_zero_and_names_what_another_plant_lacks() {
+    let dir = scratch("zebra-check");
+    let text = "Task(\n    name: \"vision-then-touch\",\n    root: Serial([\n        PointToPoint(gain: 0.8),\n        MakeContact(speed: 0.004, threshold: 0.15),\n        Reorient(rate: 0.1),\n        SensorSpace(force: 0.2),\n        ServoFloat(axes: [vy, vz, wx]),\n    ]),\n)\n";
+    let path = dir.join("t.task.ron");
+    std::fs::write(&path, text).unwrap();
+    let zebra = deft(&["check", path.to_str().unwrap(), "--plant", "ZebraZero"]);
+    assert_eq!(zebra.code, 0, "{}", zebra.stderr);
+    let out = check(&path);
+    assert_eq!(out.code, 2, "{}", out.stderr);
+    assert!(
+        out.stderr.contains(
+            "`PointToPoint` needs a StereoCamera sensor, which plant `Integrator` does not have"
+        ),
+        "{}",
+        out.stderr
+    );
+    assert!(
+        out.stderr
+            .contains(&location_of(&path, text, "PointToPoint")),
+        "{}",
+        out.stderr
+    );
+}
+
+/// What a task needs that the Zebra-Zero lacks is named at the file's line and column:
+/// the planar hand's object-stiffness hold.
+#[test]
+fn a_task_needing_what_the_zebra_zero_lacks_is_refused_at_its_line_and_column() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("library/hand/hold_block.task.ron");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let out = deft(&["check", path.to_str().unwrap(), "--plant", "ZebraZero"]);
+    assert_eq!(out.code, 2, "{}", out.stderr);
+    assert!(
+        out.stderr.contains(
+            "`HoldObject` needs the ObjectStiffness mode, which plant `ZebraZero` does not have"
+        ),
+        "{}",
+        out.stderr
+    );
+    assert!(
+        out.stderr
+            .contains(&location_of(&path, &text, "HoldObject(")),
+        "{}",
+        out.stderr
+    );
+}
+
 #[test]
 fn scenario_errors_name_the_scenario_file() {
     let dir = scratch("scenario");
