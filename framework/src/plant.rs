@@ -112,6 +112,10 @@ pub struct GroundTruth {
     /// further into, one bit per joint (bit `i` for joint `i + 1`); 0 for a plant
     /// without such joints.
     pub joints_at_limit: u8,
+    /// True pose of the tool frame in the base frame (through the links, so it includes
+    /// what the joint encoders cannot see: backlash, gear compliance), for plants with a
+    /// tool that can turn against an object (the arm of chapter 4); `None` otherwise.
+    pub tool_pose_in_base: Option<Isometry3<f64>>,
 }
 
 impl GroundTruth {
@@ -205,6 +209,7 @@ impl Default for GroundTruth {
             tracked_object_pose_in_base: None,
             mount_wrench: None,
             joints_at_limit: 0,
+            tool_pose_in_base: None,
         }
     }
 }

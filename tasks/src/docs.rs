@@ -176,6 +176,27 @@ pub fn metrics() -> Vec<ItemDoc> {
                   first finger to touch it, Fig 5.12).",
             ..PeakAfterSpec::DOC
         },
+        ItemDoc {
+            name: "PeakMountForce",
+            syntax: Some("PeakMountForce(after: 0.0, from_phase: \"\", until_phase: \"\")"),
+            doc: "Peak magnitude of the force the object passes to the force/torque sensor \
+                  it is mounted on, in the window, N (the instrumented rod, Fig 4.8).",
+            ..PeakAfterSpec::DOC
+        },
+        ItemDoc {
+            name: "PeakMountTorque",
+            syntax: Some("PeakMountTorque(after: 0.0, from_phase: \"\", until_phase: \"\")"),
+            doc: "Peak magnitude of the torque the object passes to its force/torque \
+                  sensor, about the sensor's origin, in the window, N·m (Fig 4.8).",
+            ..PeakAfterSpec::DOC
+        },
+        ItemDoc::positional(
+            "FinalToolToObjectAngle",
+            "FinalToolToObjectAngle",
+            "The gripper's orientation with respect to the object at the last tick, degrees \
+             (Fig 4.4): the turn about the tool's x axis (the fingertips' axis) from the \
+             object's face normal (its y) to the jaw axis, folded into ±90°.",
+        ),
         ItemDoc::positional(
             "ObjectYawAtPhase",
             "ObjectYawAtPhase(\"name\")",

@@ -504,6 +504,7 @@ impl Plant for ZebraZeroPlant {
     fn ground_truth(&self) -> GroundTruth {
         let mut truth = GroundTruth {
             joints_at_limit: self.arm.setpoint().joints_at_limit,
+            tool_pose_in_base: Some(self.tool_in_base()),
             ..GroundTruth::default()
         };
         let radius = self.config.tip_radius_m();

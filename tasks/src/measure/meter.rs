@@ -8,7 +8,7 @@
 //! and [`super::stiffness`] feed these meters whole rows: each metric is computed in
 //! one place, whether the rows are streamed or kept.
 
-use deft_framework::{EventKind, Metrics, Trace, TraceRow};
+use deft_framework::{EventKind, GroundTruth, Metrics, Trace, TraceRow};
 
 use super::localization::{ErrorMeter, Window};
 use super::signals::{self, SignalMeter, Windows};
@@ -54,6 +54,13 @@ pub enum MetricMeter {
         value: fn(&TraceRow) -> f64,
         /// The largest so far (NaN: none yet).
         peak: f64,
+    },
+    /// A quantity on the last row.
+    Last {
+        /// The quantity on a row.
+        value: fn(&TraceRow) -> f64,
+        /// Its value on the last row so far (NaN: none yet).
+        last: f64,
     },
     /// |Object yaw| on the first row of a phase, degrees.
     YawAtPhase {
@@ -144,6 +151,24 @@ impl MetricMeter {
                 value: |r| r.truth.object_pose_in_base.map_or(f64::NAN, abs_yaw_deg),
                 peak: f64::NAN,
             },
+            MetricSpec::PeakMountForce(w) => MetricMeter::PeakInWindow {
+                window: PhaseWindow::new(w),
+                value: |r| r.truth.mount_wrench.map_or(f64::NAN, |m| m.force_n.norm()),
+                peak: f64::NAN,
+            },
+            MetricSpec::PeakMountTorque(w) => MetricMeter::PeakInWindow {
+                window: PhaseWindow::new(w),
+                value: |r| {
+                    r.truth
+                        .mount_wrench
+                        .map_or(f64::NAN, |m| m.torque_nm.norm())
+                },
+                peak: f64::NAN,
+            },
+            MetricSpec::FinalToolToObjectAngle => MetricMeter::Last {
+                value: |r| tool_to_object_angle_deg(&r.truth),
+                last: f64::NAN,
+            },
             MetricSpec::ObjectYawAtPhase(name) => MetricMeter::YawAtPhase {
                 phase: name.clone(),
                 yaw_deg: None,
@@ -182,6 +207,7 @@ impl MetricMeter {
                     }
                 }
             }
+            MetricMeter::Last { value, last } => *last = value(r),
             MetricMeter::YawAtPhase { phase, yaw_deg } => {
                 if yaw_deg.is_none() && in_phase(&trace.phase_names, r, phase) {
                     *yaw_deg = Some(r.truth.object_pose_in_base.map_or(f64::NAN, abs_yaw_deg));
@@ -222,6 +248,7 @@ impl MetricMeter {
                 after_s,
             } => readings.probe_loop(*quantity, *after_s),
             MetricMeter::PeakInWindow { peak, .. } => *peak,
+            MetricMeter::Last { last, .. } => *last,
             MetricMeter::YawAtPhase { yaw_deg, .. } => yaw_deg.unwrap_or(f64::NAN),
             MetricMeter::Ratio(a, b) => a.value(metrics) / b.value(metrics),
         }
@@ -246,6 +273,25 @@ fn from_metrics(m: &MetricSpec, metrics: &Metrics) -> f64 {
 /// |Yaw| of an object pose about base z, degrees.
 fn abs_yaw_deg(pose: nalgebra::Isometry3<f64>) -> f64 {
     pose.rotation.euler_angles().2.to_degrees().abs()
+}
+
+/// The gripper's orientation with respect to the object, degrees (see
+/// [`MetricSpec::FinalToolToObjectAngle`]); NaN without a tool or an object pose.
+fn tool_to_object_angle_deg(truth: &GroundTruth) -> f64 {
+    let (Some(tool), Some(object)) = (truth.tool_pose_in_base, truth.object_pose_in_base) else {
+        return f64::NAN;
+    };
+    // The object's face normal in the tool frame, seen along the tool's x axis.
+    let normal_in_tool = tool.rotation.inverse() * (object.rotation * nalgebra::Vector3::y());
+    let angle = normal_in_tool.z.atan2(normal_in_tool.y).to_degrees();
+    // y and −y are the same pair of faces.
+    if angle > 90.0 {
+        angle - 180.0
+    } else if angle < -90.0 {
+        angle + 180.0
+    } else {
+        angle
+    }
 }
 
 /// Whether row `r` is in the phase `name`.
@@ -281,5 +327,37 @@ impl PhaseWindow {
         self.ended |= !w.until_phase.is_empty() && in_phase(phase_names, r, &w.until_phase);
         self.started |= !w.from_phase.is_empty() && in_phase(phase_names, r, &w.from_phase);
         self.started && !self.ended && time_s(r) >= w.after
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Isometry3, UnitQuaternion, Vector3};
+
+    fn truth(tool: UnitQuaternion<f64>, object: UnitQuaternion<f64>) -> GroundTruth {
+        GroundTruth {
+            tool_pose_in_base: Some(Isometry3::from_parts(Vector3::zeros().into(), tool)),
+            object_pose_in_base: Some(Isometry3::from_parts(Vector3::x().into(), object)),
+            ..GroundTruth::default()
+        }
+    }
+
+    #[test]
+    fn the_tool_to_object_angle_is_the_turn_about_the_tools_x_folded_to_90_degrees() {
+        let about_x =
+            |deg: f64| UnitQuaternion::from_axis_angle(&Vector3::x_axis(), deg.to_radians());
+        let id = UnitQuaternion::identity();
+        let angle = |tool, object| tool_to_object_angle_deg(&truth(tool, object));
+        assert!(angle(id, id).abs() < 1e-12);
+        assert!((angle(id, about_x(10.0)) - 10.0).abs() < 1e-9);
+        assert!((angle(about_x(-4.0), about_x(6.0)) - 10.0).abs() < 1e-9);
+        // The opposite face is the same grasp.
+        assert!((angle(id, about_x(190.0)) - 10.0).abs() < 1e-9);
+        assert!((angle(id, about_x(-175.0)) - 5.0).abs() < 1e-9);
+        // Without a tool pose there is no angle.
+        let mut r = truth(id, id);
+        r.tool_pose_in_base = None;
+        assert!(tool_to_object_angle_deg(&r).is_nan());
     }
 }

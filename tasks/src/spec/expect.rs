@@ -113,6 +113,18 @@ pub enum MetricSpec {
     /// |Yaw| of the object when the named phase was first entered, degrees (where a
     /// tipped peg settled once grasped, Fig 5.12): `ObjectYawAtPhase("lift")`.
     ObjectYawAtPhase(String),
+    /// Peak magnitude of the force the object passes to the force/torque sensor it is
+    /// mounted on, in the window, N (the instrumented rod of §4.3.1, Fig 4.8).
+    PeakMountForce(PeakAfterSpec),
+    /// Peak magnitude of the torque the object passes to its force/torque sensor, about
+    /// the sensor's origin, in the window, N·m (Fig 4.8).
+    PeakMountTorque(PeakAfterSpec),
+    /// The gripper's orientation with respect to the object at the last tick, degrees
+    /// (Fig 4.4): the rotation about the tool's x axis (the axis of cylindrical
+    /// fingertips) that takes the object's y axis (the normal of the faces grasped) onto
+    /// the tool's jaw axis y, folded into ±90° (a face and its opposite are one grasp);
+    /// from the true tool pose, NaN on a plant without one.
+    FinalToolToObjectAngle,
     /// One metric over another: `Ratio(SignalToNoise(...), SignalToNoise(...))`.
     Ratio(Box<MetricSpec>, Box<MetricSpec>),
 }
