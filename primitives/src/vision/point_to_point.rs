@@ -1,14 +1,29 @@
 //! `PointToPoint`: the point-to-point visual feedback primitive (§4.2.1, eq 4.1–4.2).
 
 use deft_framework::form::check::{nanos_at, non_negative, positive, positive_if_set};
-use deft_framework::form::{Builder, NodeForm, Vocabulary};
+use deft_framework::form::{Builder, FormError, NodeForm, Vocabulary};
 use deft_framework::{
-    AxisSet, Effort, Feature, N_CAMERAS, Nanos, Needs, Node, SensorKind, Status, TickContext,
+    Axis, AxisSet, AxisVector, Effort, Feature, N_CAMERAS, Nanos, Needs, Node, SensorKind, Status,
+    TickContext,
 };
 use nalgebra::{SVector, Vector3};
 
 use super::image_jacobian::{command_row, project_unclipped, stereo_rows};
 use super::sight::Sight;
+
+/// `#[check(servo_axes)]`: when given, at least one axis and never the grip (the image
+/// error says nothing about the jaws).
+fn servo_axes(name: &'static str, axes: &Option<Vec<Axis>>) -> Result<(), FormError> {
+    match axes {
+        Some(axes) if axes.is_empty() => Err(FormError::new(format!(
+            "`{name}` must name at least one axis (leave it out for all of them)"
+        ))),
+        Some(axes) if axes.contains(&Axis::Grip) => Err(FormError::new(format!(
+            "`{name}` cannot hold `grip`: the image error does not move the jaws"
+        ))),
+        _ => Ok(()),
+    }
+}
 
 deft_framework::form! {
     /// Drive the gripper's Setpoint onto the object's GraspPoint (plus `offset`) by
@@ -34,6 +49,14 @@ deft_framework::form! {
         /// it is off the tool origin). Off, wx wy wz stay free for another primitive
         /// (§4.2.4's orthogonal combination: vision positions, touch orients).
         rotate: bool = false,
+        /// The tool axes the servo moves, or `None`: vx vy vz (and wx wy wz with
+        /// `rotate`). With fewer, these axes move as they would in the whole servo
+        /// (eq 4.2's s = −gain·J⁺e over every axis it could use, of which only these
+        /// components are sent) and the rest stay free for another primitive under
+        /// `Orthogonal`: §4.3.2's floppy disk, vision in the camera plane and touch on
+        /// the other axes. Rotations need `rotate: true`.
+        #[check(servo_axes)]
+        axes: Option<Vec<Axis>> = None,
         /// Oldest usable vision frame, s (0.15: a 30 Hz tracker has missed two frames).
         #[check(positive)]
         max_age: f64 = 0.15,
@@ -60,17 +83,38 @@ deft_framework::form! {
 pub struct PointToPoint {
     form: PointToPointForm,
     max_age_ns: Nanos,
+    /// The axes the servo's solution may use: translation, and rotation with `rotate`.
+    allowed: AxisSet,
+    /// The axes it moves: `axes`, or all of `allowed`.
+    axes: AxisSet,
     done: bool,
 }
 
 impl PointToPoint {
-    /// The node that runs `form` (`max_age_ns` its `max_age`).
-    pub fn new(form: PointToPointForm, max_age_ns: Nanos) -> Self {
-        PointToPoint {
+    /// The node that runs `form` (`max_age_ns` its `max_age`), or why it cannot: an
+    /// `axes` rotation without `rotate`.
+    pub fn new(form: PointToPointForm, max_age_ns: Nanos) -> Result<Self, FormError> {
+        let allowed = if form.rotate {
+            AxisSet::TRANSLATION.union(AxisSet::ROTATION)
+        } else {
+            AxisSet::TRANSLATION
+        };
+        let axes = form.axes.as_deref().map_or(allowed, AxisSet::of);
+        let refused = axes.difference(allowed);
+        if !refused.is_empty() {
+            return Err(FormError::new(format!(
+                "`axes` names {} but `rotate` is false: the servo moves no rotation",
+                refused.names()
+            ))
+            .with_help("add `rotate: true`, or leave the rotations out of `axes`"));
+        }
+        Ok(PointToPoint {
             form,
             max_age_ns,
+            allowed,
+            axes,
             done: false,
-        }
+        })
     }
 
     fn status(&self) -> Status {
@@ -80,8 +124,8 @@ impl PointToPoint {
 
 impl<V: Vocabulary> NodeForm<V> for PointToPointForm {
     fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {
-        match nanos_at("max_age", self.max_age) {
-            Ok(ns) => Some(Box::new(PointToPoint::new(self.clone(), ns))),
+        match nanos_at("max_age", self.max_age).and_then(|ns| PointToPoint::new(self.clone(), ns)) {
+            Ok(node) => Some(Box::new(node)),
             Err(e) => {
                 b.error(e);
                 None
@@ -96,12 +140,7 @@ impl Node for PointToPoint {
     }
 
     fn needs(&self) -> Needs {
-        let axes = if self.form.rotate {
-            AxisSet::TRANSLATION.union(AxisSet::ROTATION)
-        } else {
-            AxisSet::TRANSLATION
-        };
-        Needs::new(axes, &[SensorKind::StereoCamera, SensorKind::ToolPose])
+        Needs::new(self.axes, &[SensorKind::StereoCamera, SensorKind::ToolPose])
     }
 
     fn start(&mut self, _: &TickContext) {
@@ -138,11 +177,23 @@ impl Node for PointToPoint {
         if !self.form.rotate {
             rows.fixed_view_mut::<3, 3>(0, 3).fill(0.0);
         }
-        for k in 0..3 {
-            effort.push_row(
-                command_row(&rows.row(k).into_owned()),
-                -self.form.gain * error[k],
-            );
+        let task_velocity = -self.form.gain * error;
+        if self.axes == self.allowed {
+            for k in 0..3 {
+                effort.push_row(command_row(&rows.row(k).into_owned()), task_velocity[k]);
+            }
+        } else {
+            // The whole servo's least-squares, least-norm twist; only the chosen axes'
+            // components are sent, each as its own axis row, so a partner primitive
+            // under `Orthogonal` owns the rest.
+            let Ok(twist) = rows.svd(true, true).solve(&task_velocity, 1e-12) else {
+                return self.status();
+            };
+            for axis in self.axes.iter() {
+                let mut row = AxisVector::zeros();
+                row[axis.index()] = 1.0;
+                effort.push_row(row, twist[axis.index()]);
+            }
         }
         if let Some(tolerance) = self.form.tolerance {
             self.done |= (setpoint - goal).norm() <= tolerance;
@@ -162,7 +213,7 @@ mod tests {
     fn node(text: &str) -> PointToPoint {
         let form: PointToPointForm = read(text).unwrap();
         let ns = nanos_at("max_age", form.max_age).unwrap();
-        PointToPoint::new(form, ns)
+        PointToPoint::new(form, ns).unwrap()
     }
 
     #[test]
@@ -229,6 +280,57 @@ mod tests {
                 .is_empty()
         );
         assert!(scene.distance(Feature::Setpoint, Feature::GraspPoint) < 1e-4);
+    }
+
+    #[test]
+    fn axes_restrict_the_servo_to_some_tool_axes_and_leave_the_rest_free() {
+        // Unyawed, so the tool axes are the base axes.
+        let mut scene = Scene::new(Vector3::new(0.03, 0.02, -0.01), 0.0);
+        scene.place(Feature::GraspPoint, Point3::origin());
+        let mut h = Harness::new(node("PointToPoint(gain: 2.0, axes: [vx, vz])"), 10_000_000);
+        let vx_vz = AxisSet::of(&[Axis::Vx, Axis::Vz]);
+        assert_eq!(h.node().needs().axes, vx_vz);
+        let steps = close_loop(&mut h, &mut scene, 400);
+        assert!(
+            steps
+                .iter()
+                .all(|s| s.effort.axes().difference(vx_vz).is_empty())
+        );
+        // The error on x and z is servoed out (to a perspective bias of a fraction of a
+        // millimetre from the 2 cm left on y); y, which it may not move, is left.
+        let setpoint = scene.position(Feature::Setpoint);
+        assert!(
+            setpoint.x.abs() < 1e-3 && setpoint.z.abs() < 1e-3,
+            "{setpoint}"
+        );
+        assert!((setpoint.y - 0.02).abs() < 1e-6, "{setpoint:?}");
+    }
+
+    #[test]
+    fn axes_are_checked_where_they_are_written() {
+        for (text, expected) in [
+            (
+                "PointToPoint(axes: [])",
+                "`axes` must name at least one axis",
+            ),
+            (
+                "PointToPoint(axes: [vx, grip])",
+                "`axes` cannot hold `grip`",
+            ),
+        ] {
+            let (message, at) = read_error::<PointToPointForm>(text);
+            assert!(message.starts_with(expected), "{message}");
+            // Within the list written (the error may mark its end).
+            assert!((col(text, "axes")..=text.len()).contains(&at), "{at}");
+        }
+        let form: PointToPointForm = read("PointToPoint(axes: [vx, wz])").unwrap();
+        let e = PointToPoint::new(form, 1).unwrap_err();
+        assert!(
+            e.to_string().contains("names wz but `rotate` is false"),
+            "{e}"
+        );
+        let form: PointToPointForm = read("PointToPoint(axes: [vx, wz], rotate: true)").unwrap();
+        assert!(PointToPoint::new(form, 1).is_ok());
     }
 
     #[test]
