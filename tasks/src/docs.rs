@@ -310,6 +310,60 @@ pub fn files() -> Vec<ItemDoc> {
         crate::spec::WindowSpec::DOC,
         crate::analysis::AnalysisSpec::DOC,
         crate::analysis::AnalysisRowSpec::DOC,
+        crate::comparison::ComparisonSpec::DOC,
+        crate::comparison::RunsSpec::DOC,
+        crate::comparison::ComparisonRowSpec::DOC,
+    ]
+}
+
+/// Every value a comparison file's row can hold: a statistic of a run metric over a run
+/// set's seeds, or two such values combined.
+pub fn comparison_metrics() -> Vec<ItemDoc> {
+    use crate::comparison::OverRunsSpec;
+    let statistic = |name, syntax, doc| ItemDoc {
+        name,
+        syntax: Some(syntax),
+        doc,
+        ..OverRunsSpec::DOC
+    };
+    vec![
+        statistic(
+            "Mean",
+            "Mean(run: \"name\", of: metric)",
+            "The mean of the metric over the run set's seeds.",
+        ),
+        statistic(
+            "Sd",
+            "Sd(run: \"name\", of: metric)",
+            "The sample standard deviation (n − 1) over the seeds; the run set needs at least two.",
+        ),
+        statistic(
+            "Min",
+            "Min(run: \"name\", of: metric)",
+            "The smallest value over the seeds.",
+        ),
+        statistic(
+            "Max",
+            "Max(run: \"name\", of: metric)",
+            "The largest value over the seeds.",
+        ),
+        statistic(
+            "MeanAbs",
+            "MeanAbs(run: \"name\", of: metric)",
+            "The mean of |value| over the seeds.",
+        ),
+        ItemDoc::positional(
+            "Ratio",
+            "Ratio(comparison metric, comparison metric)",
+            "The first value over the second; NaN (so the row fails) when the second is 0 \
+             (\"peak force with touch ≤ 0.6 × with force-float\": `band: AtMost(0.6)`).",
+        ),
+        ItemDoc::positional(
+            "Difference",
+            "Difference(comparison metric, comparison metric)",
+            "The first value minus the second (an ordering between controllers: \
+             `band: AtLeast(0.0)`).",
+        ),
     ]
 }
 
@@ -381,7 +435,7 @@ pub fn sections() -> Vec<Section> {
     vec![
         Section {
             title: "Files",
-            intro: "A task file holds one Task(...); a scenario file one Scenario(...); a node-test file (`*.test.ron`) one NodeTest(...); an analysis file (`*.analysis.ron`) one Analysis(...); a sweep file (`*.sweep.ron`) one Sweep(...), in the Sweeps section.",
+            intro: "A task file holds one Task(...); a scenario file one Scenario(...); a node-test file (`*.test.ron`) one NodeTest(...); an analysis file (`*.analysis.ron`) one Analysis(...); a comparison file (`*.comparison.ron`) one Comparison(...), rows over several seeded runs; a sweep file (`*.sweep.ron`) one Sweep(...), in the Sweeps section.",
             items: files(),
         },
         Section {
@@ -447,6 +501,11 @@ pub fn sections() -> Vec<Section> {
             title: "Analysis metrics",
             intro: "The `metric:` of an analysis file's `Thesis(...)` rows (`*.analysis.ron`): chapter-5 formulas, and studies that run a plant.",
             items: crate::analysis::AnalysisMetric::docs(),
+        },
+        Section {
+            title: "Comparison metrics",
+            intro: "The `metric:` of a comparison file's `Thesis(...)` rows (`*.comparison.ron`): a statistic of a run metric (see Metrics) over the seeds of one of the file's `runs:`, or two such values combined. A NaN in any run makes the value NaN, so the row fails.",
+            items: comparison_metrics(),
         },
         Section {
             title: "Plots",
@@ -527,6 +586,10 @@ mod tests {
         assert_eq!(variants::<Expectation>(), names(&expectations()));
         assert_eq!(variants::<MetricSpec>(), names(&metrics()));
         assert_eq!(variants::<BandSpec>(), names(&bands()));
+        assert_eq!(
+            variants::<crate::comparison::ComparisonMetric>(),
+            names(&comparison_metrics())
+        );
         let plot_words = names(&plot_parts());
         for v in [
             variants::<crate::spec::Source>(),
@@ -584,6 +647,7 @@ mod tests {
             word::<Expectation>(),
             word::<MetricSpec>(),
             word::<BandSpec>(),
+            word::<crate::comparison::ComparisonMetric>(),
             word::<crate::measure::signals::Channel>(),
             word::<crate::measure::localization::Method>(),
             word::<crate::measure::localization::Statistic>(),

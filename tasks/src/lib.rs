@@ -12,6 +12,7 @@ pub mod build;
 pub mod cc_sweep;
 pub mod check;
 pub mod cli;
+pub mod comparison;
 pub mod diagram;
 pub mod docs;
 pub mod evaluate;

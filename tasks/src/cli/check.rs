@@ -4,6 +4,7 @@ use std::path::Path;
 
 use super::Exit;
 use crate::analysis::{ANALYSIS_SUFFIX, load_analysis, rows};
+use crate::comparison::{COMPARISON_SUFFIX, load_comparison};
 use crate::load::{FileKind, sniff};
 use crate::registry::PlantChoice;
 use crate::scenario::{check_task, load_scenario};
@@ -21,10 +22,13 @@ fn describe(nodes: usize, phases: &[String]) -> String {
     }
 }
 
-/// Validates a task, scenario or analysis file.
+/// Validates a task, scenario, analysis or comparison file.
 pub fn check(path: &Path, plant_name: Option<&str>) -> Exit {
     if path.to_string_lossy().ends_with(ANALYSIS_SUFFIX) {
         return check_analysis(path);
+    }
+    if path.to_string_lossy().ends_with(COMPARISON_SUFFIX) {
+        return check_comparison(path);
     }
     let kind = match SourceFile::load(path, MAX_SOURCE_BYTES).and_then(|f| sniff(&f)) {
         Ok(kind) => kind,
@@ -130,6 +134,31 @@ fn check_analysis(path: &Path) -> Exit {
                 spec.name,
                 path.display(),
                 rows.len()
+            );
+            Exit::Ok
+        }
+        Err(d) => {
+            errln!("{d}");
+            Exit::BadInput
+        }
+    }
+}
+
+/// Validates a comparison file (`*.comparison.ron`) and every scenario it names, without
+/// running them (that is `deft reproduce NAME`'s work, and may take long).
+fn check_comparison(path: &Path) -> Exit {
+    match load_comparison(path) {
+        Ok(c) => {
+            for w in &c.warnings {
+                errln!("{w}");
+            }
+            outln!(
+                "ok: comparison `{}` in {}: {} run sets, {} runs, {} thesis rows (checked, not run)",
+                c.spec.name,
+                path.display(),
+                c.spec.runs.len(),
+                c.run_count(),
+                c.spec.reproduces.len()
             );
             Exit::Ok
         }

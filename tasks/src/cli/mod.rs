@@ -79,7 +79,7 @@ enum Command {
         #[arg(long, value_name = "SECONDS")]
         duration: Option<f64>,
     },
-    /// Validate a task, scenario or analysis file and say what it found.
+    /// Validate a task, scenario, analysis or comparison file and say what it found.
     Check {
         /// The file.
         file: PathBuf,
@@ -111,9 +111,12 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Run the shipped scenarios that reproduce thesis results; one row per quantity.
+    /// Run the shipped scenarios that reproduce thesis results; one row per quantity
+    /// (then the rows of comparison files, over their own seeded runs, and of analysis
+    /// files).
     Reproduce {
-        /// Only rows whose figure or scenario contains this text.
+        /// Only rows whose figure or scenario (or comparison, or analysis) contains this
+        /// text.
         filter: Option<String>,
         /// Print a JSON array of rows.
         #[arg(long)]
@@ -132,8 +135,8 @@ enum Command {
     /// figure beside the thesis's value, phase timelines, task diagrams, tactile frames,
     /// and the command against the measured motion.
     Report {
-        /// Scenario files or folders (searched for `*.scenario.ron`; the analysis
-        /// files of a folder join the summary).
+        /// Scenario files or folders (searched for `*.scenario.ron`; the comparison and
+        /// analysis files of a folder join the summary).
         #[arg(required = true)]
         paths: Vec<PathBuf>,
         /// The HTML file to write.

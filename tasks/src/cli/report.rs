@@ -5,12 +5,13 @@ use std::path::{Path, PathBuf};
 use super::Exit;
 use super::batch::{Progress, collect_scenarios, is_node_test};
 use crate::analysis::library_rows;
+use crate::comparison::load_library;
 use crate::evaluate::ThesisRow;
 use crate::report::{page, run_all};
 
 /// Runs every scenario under `paths` (node tests are left out: they have no run to
-/// show) and writes the report to `out`; the formula rows of analysis files in the
-/// folders given join the summary.
+/// show) and writes the report to `out`; the rows of comparison files (run here) and
+/// the formula rows of analysis files in the folders given join the summary.
 pub fn report(paths: &[PathBuf], out: &Path) -> Exit {
     let scenarios = match collect_scenarios(paths) {
         Ok(found) => found
@@ -25,6 +26,16 @@ pub fn report(paths: &[PathBuf], out: &Path) -> Exit {
         }
     };
     let mut bad_input = false;
+    let mut comparisons = Vec::new();
+    for dir in paths.iter().filter(|p| p.is_dir()) {
+        match load_library(dir) {
+            Ok(found) => comparisons.extend(found),
+            Err((path, d)) => {
+                bad_input = true;
+                errln!("error in {}:\n{d}", path.display());
+            }
+        }
+    }
     let mut analysis: Vec<ThesisRow> = Vec::new();
     for dir in paths.iter().filter(|p| p.is_dir()) {
         match library_rows(dir) {
@@ -35,13 +46,19 @@ pub fn report(paths: &[PathBuf], out: &Path) -> Exit {
             }
         }
     }
-    if scenarios.is_empty() && analysis.is_empty() {
+    if scenarios.is_empty() && analysis.is_empty() && comparisons.is_empty() {
         errln!("error: no scenarios under the paths given");
         return Exit::BadInput;
     }
     let mut progress = Progress::new(scenarios.len(), "scenarios");
     let results = run_all(&scenarios, || progress.advance());
     progress.finish();
+    // Comparison rows join the summary before the formula rows, as `deft reproduce`
+    // prints them.
+    let analysis: Vec<ThesisRow> = super::reproduce::comparison_rows(&comparisons)
+        .into_iter()
+        .chain(analysis)
+        .collect();
     let mut runs = Vec::new();
     for (path, result) in scenarios.iter().zip(results) {
         match result {
@@ -58,7 +75,7 @@ pub fn report(paths: &[PathBuf], out: &Path) -> Exit {
     }
     let rows: usize = runs.iter().map(|r| r.report.thesis_rows.len()).sum();
     outln!(
-        "report     {} ({} scenarios, {} thesis rows with figures, {} formula rows)",
+        "report     {} ({} scenarios, {} thesis rows with figures, {} comparison and formula rows)",
         out.display(),
         runs.len(),
         rows,

@@ -5,6 +5,7 @@ use std::path::PathBuf;
 use super::Exit;
 use super::batch::{Progress, collect_scenarios, is_node_test, run_all};
 use crate::analysis::library_rows;
+use crate::comparison::{Comparison, load_library, rows_with_progress};
 use crate::evaluate::ThesisRow;
 use crate::sweep::{RowSpread, SeedRange, sweep};
 
@@ -146,10 +147,62 @@ pub fn reproduce(filter: Option<&str>, json: bool, seeds: Option<SeedRange>) -> 
             return Exit::BadInput;
         }
     };
+    // Comparison files (rows over several runs) load with every scenario they name
+    // before anything runs; only the rows the filter keeps are run.
+    let comparisons: Vec<Comparison> = match load_library(&library) {
+        Ok(found) => found
+            .into_iter()
+            .map(|mut c| {
+                let name = c.spec.name.clone();
+                c.spec
+                    .reproduces
+                    .retain(|r| matches(&r.figure, &name, filter));
+                c
+            })
+            .filter(|c| !c.spec.reproduces.is_empty())
+            .collect(),
+        Err((path, d)) => {
+            errln!("error in {}:\n{d}", path.display());
+            return Exit::BadInput;
+        }
+    };
+    let later = Later {
+        comparisons,
+        analysis,
+    };
     match seeds {
-        None => reproduce_once(&scenarios, analysis, filter, json),
-        Some(seeds) => reproduce_over(&scenarios, analysis, filter, json, seeds),
+        None => reproduce_once(&scenarios, later, filter, json),
+        Some(seeds) => reproduce_over(&scenarios, later, filter, json, seeds),
     }
+}
+
+/// The rows printed after the scenarios' own, which do not depend on `--seeds`:
+/// comparisons (their seeds are their own), then analysis formulas.
+struct Later {
+    comparisons: Vec<Comparison>,
+    analysis: Vec<ThesisRow>,
+}
+
+impl Later {
+    /// Runs the comparisons and gives their rows, then the analysis rows.
+    fn rows(self) -> Vec<ThesisRow> {
+        let mut rows = comparison_rows(&self.comparisons);
+        rows.extend(self.analysis);
+        rows
+    }
+}
+
+/// Runs every comparison's run sets (with a progress bar) and gives their rows, in
+/// file order.
+pub(super) fn comparison_rows(comparisons: &[Comparison]) -> Vec<ThesisRow> {
+    let total = comparisons.iter().map(Comparison::run_count).sum();
+    let mut progress = Progress::new(total, "comparison runs");
+    let rows = comparisons
+        .iter()
+        .flat_map(|c| rows_with_progress(c, || progress.advance()))
+        .collect();
+    progress.finish();
+    rows
 }
 
 fn no_match(filter: Option<&str>) -> Exit {
@@ -157,12 +210,7 @@ fn no_match(filter: Option<&str>) -> Exit {
     Exit::BadInput
 }
 
-fn reproduce_once(
-    scenarios: &[PathBuf],
-    analysis: Vec<ThesisRow>,
-    filter: Option<&str>,
-    json: bool,
-) -> Exit {
+fn reproduce_once(scenarios: &[PathBuf], later: Later, filter: Option<&str>, json: bool) -> Exit {
     let mut rows = Vec::new();
     let mut bad_input = false;
     for (path, result) in scenarios.iter().zip(run_all(scenarios)) {
@@ -179,7 +227,7 @@ fn reproduce_once(
             }
         }
     }
-    rows.extend(analysis);
+    rows.extend(later.rows());
     if rows.is_empty() && !bad_input {
         return no_match(filter);
     }
@@ -197,7 +245,7 @@ fn reproduce_once(
 
 fn reproduce_over(
     scenarios: &[PathBuf],
-    analysis: Vec<ThesisRow>,
+    later: Later,
     filter: Option<&str>,
     json: bool,
     seeds: SeedRange,
@@ -210,9 +258,10 @@ fn reproduce_over(
             .into_iter()
             .filter(|r| matches(&r.figure, &r.scenario, filter))
             .chain(
-                analysis
-                    .iter()
-                    .map(|r| RowSpread::seed_independent(r, seeds)),
+                later
+                    .rows()
+                    .into_iter()
+                    .map(|r| RowSpread::seed_independent(&r, seeds)),
             )
             .collect(),
         Err((path, d)) => {

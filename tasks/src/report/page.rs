@@ -8,8 +8,8 @@ use super::{ScenarioRun, escape, figure, motion, tactile, timeline};
 use crate::evaluate::ThesisRow;
 use crate::format::number;
 
-/// The whole page for `runs`, with the formula rows of analysis files (`analysis`) in
-/// the summary.
+/// The whole page for `runs`, with the rows of comparison and analysis files
+/// (`analysis`) in the summary.
 pub fn html(runs: &[ScenarioRun], analysis: &[ThesisRow]) -> String {
     let mut body = String::new();
     summary(&mut body, runs, analysis);
@@ -94,7 +94,7 @@ fn summary(body: &mut String, runs: &[ScenarioRun], analysis: &[ThesisRow]) {
     body.push_str("</tbody></table>");
     if !analysis.is_empty() {
         body.push_str(
-            r#"<p class="note">Rows without a link are formulas of analysis files (<code>*.analysis.ron</code>), evaluated without a run.</p>"#,
+            r#"<p class="note">Rows without a link have no figure: statistics over several runs of comparison files (<code>*.comparison.ron</code>), and formulas of analysis files (<code>*.analysis.ron</code>), evaluated without a run.</p>"#,
         );
     }
     body.push_str("</section>");
