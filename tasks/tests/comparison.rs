@@ -383,3 +383,49 @@ fn the_example_of_docs_thesis_bands_reads_as_a_comparison() {
     assert_eq!(parsed.spec.runs.len(), 2);
     assert_eq!(parsed.spec.reproduces.len(), 2);
 }
+
+#[test]
+fn a_run_without_a_value_fails_its_row_and_only_the_run_sets_rows_read_are_run() {
+    let dir = scratch("nan");
+    let path = dir.join("nan.comparison.ron");
+    let scenario = format!("{:?}", scenario().display().to_string());
+    std::fs::write(
+        &path,
+        format!(
+            "Comparison(name: \"nan\", plant: \"Integrator\",
+    runs: [
+        Runs(name: \"a\", scenario: {scenario}, seeds: (1, 2)),
+        Runs(name: \"b\", scenario: {scenario}, seeds: (3, 5)),
+    ],
+    reproduces: [
+        Thesis(figure: \"A\", quantity: \"a phase never entered (s)\", thesis: \"-\",
+               metric: Max(run: \"a\", of: PhaseEntered(\"never\")), band: AtLeast(0.0)),
+        Thesis(figure: \"A\", quantity: \"the same inside a difference (s)\", thesis: \"-\",
+               metric: Difference(Mean(run: \"a\", of: EndTime),
+                                  Min(run: \"a\", of: PhaseEntered(\"never\"))),
+               band: AtMost(1000.0)),
+        Thesis(figure: \"B\", quantity: \"end time (s)\", thesis: \"-\",
+               metric: Mean(run: \"b\", of: EndTime), band: AtLeast(0.0)),
+    ],
+)"
+        ),
+    )
+    .unwrap();
+    let mut comparison = load_comparison(&path).unwrap_or_else(|d| panic!("{d}"));
+    assert_eq!(comparison.run_count(), 5);
+    let all = rows(&comparison);
+    for r in &all[..2] {
+        assert!(
+            r.measured.is_nan() && r.fails(),
+            "NaN fails, never passes: {r:?}"
+        );
+    }
+    assert!(all[2].pass, "{:?}", all[2]);
+
+    // Keeping only the rows of figure A runs only run set `a`, and gives the same rows.
+    comparison.spec.reproduces.retain(|r| r.figure == "A");
+    assert_eq!(comparison.run_count(), 2);
+    let kept = rows(&comparison);
+    assert_eq!(kept.len(), 2);
+    assert_eq!(kept[0].quantity, all[0].quantity);
+}
