@@ -10,6 +10,7 @@
 
 use deft_framework::{EventKind, GroundTruth, Metrics, Trace, TraceRow};
 
+use super::calibration::CalibrationMeter;
 use super::localization::{ErrorMeter, Window};
 use super::signals::{self, SignalMeter, Windows};
 use super::slip::SlipMeter;
@@ -69,6 +70,8 @@ pub enum MetricMeter {
         /// The yaw, once the phase was entered (NaN without an object pose).
         yaw_deg: Option<f64>,
     },
+    /// The orientation calibration's least-squares fit (§4.3.2).
+    Calibration(Box<CalibrationMeter>),
     /// One metric over another.
     Ratio(Box<MetricMeter>, Box<MetricMeter>),
 }
@@ -169,6 +172,9 @@ impl MetricMeter {
                 value: |r| tool_to_object_angle_deg(&r.truth),
                 last: f64::NAN,
             },
+            MetricSpec::AngleCalibration(spec) => {
+                MetricMeter::Calibration(Box::new(CalibrationMeter::new(spec)))
+            }
             MetricSpec::ObjectYawAtPhase(name) => MetricMeter::YawAtPhase {
                 phase: name.clone(),
                 yaw_deg: None,
@@ -208,6 +214,7 @@ impl MetricMeter {
                 }
             }
             MetricMeter::Last { value, last } => *last = value(r),
+            MetricMeter::Calibration(meter) => meter.record(&trace.phase_names, r),
             MetricMeter::YawAtPhase { phase, yaw_deg } => {
                 if yaw_deg.is_none() && in_phase(&trace.phase_names, r, phase) {
                     *yaw_deg = Some(r.truth.object_pose_in_base.map_or(f64::NAN, abs_yaw_deg));
@@ -249,6 +256,7 @@ impl MetricMeter {
             } => readings.probe_loop(*quantity, *after_s),
             MetricMeter::PeakInWindow { peak, .. } => *peak,
             MetricMeter::Last { last, .. } => *last,
+            MetricMeter::Calibration(meter) => meter.residual_sd_deg(),
             MetricMeter::YawAtPhase { yaw_deg, .. } => yaw_deg.unwrap_or(f64::NAN),
             MetricMeter::Ratio(a, b) => a.value(metrics) / b.value(metrics),
         }
@@ -277,7 +285,7 @@ fn abs_yaw_deg(pose: nalgebra::Isometry3<f64>) -> f64 {
 
 /// The gripper's orientation with respect to the object, degrees (see
 /// [`MetricSpec::FinalToolToObjectAngle`]); NaN without a tool or an object pose.
-fn tool_to_object_angle_deg(truth: &GroundTruth) -> f64 {
+pub(crate) fn tool_to_object_angle_deg(truth: &GroundTruth) -> f64 {
     let (Some(tool), Some(object)) = (truth.tool_pose_in_base, truth.object_pose_in_base) else {
         return f64::NAN;
     };

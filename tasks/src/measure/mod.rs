@@ -6,6 +6,7 @@
 //! numbers come out of the simulation, not out of the metric; each is measured as the
 //! run goes, row by row ([`meter`]), so judging a run needs none of its rows kept.
 
+pub mod calibration;
 pub mod localization;
 pub mod meter;
 pub mod signals;

@@ -125,6 +125,8 @@ pub enum MetricSpec {
     /// the tool's jaw axis y, folded into ±90° (a face and its opposite are one grasp);
     /// from the true tool pose, NaN on a plant without one.
     FinalToolToObjectAngle,
+    /// See [`AngleCalibrationSpec`].
+    AngleCalibration(AngleCalibrationSpec),
     /// One metric over another: `Ratio(SignalToNoise(...), SignalToNoise(...))`.
     Ratio(Box<MetricSpec>, Box<MetricSpec>),
 }
@@ -139,6 +141,38 @@ deft_framework::form! {
         /// Start of the window, s (after the grasp has settled).
         #[check(non_negative)]
         after: f64 = 0.0,
+    }
+}
+
+deft_framework::form! {
+    /// The orientation calibration of §4.3.2: on every fresh tactile frame of a finger
+    /// that truly touches, in the window, the thresholded contact centroid's arc α (mm)
+    /// is paired with the true tool-to-object angle (degrees, as
+    /// `FinalToolToObjectAngle`); `angle = a + b·α` is fitted by least squares and the
+    /// metric is the residual standard deviation, degrees (the thesis: 0.51° over 400
+    /// pairs). NaN with fewer than three pairs.
+    AngleCalibrationSpec as "AngleCalibration" {
+        /// Start of the window, s.
+        #[check(non_negative)]
+        after: f64 = 0.0,
+        /// The phase whose entry starts the window (`""`: the run's start).
+        from_phase: String = String::new(),
+        /// The phase whose entry ends the window (`""`: the run's end).
+        until_phase: String = String::new(),
+        /// Least total force on an array for its centroid to count, N.
+        #[check(positive)]
+        min_force: f64 = 0.05,
+    }
+}
+
+impl AngleCalibrationSpec {
+    /// The rows it takes pairs from, as a peak's window.
+    pub fn window(&self) -> PeakAfterSpec {
+        PeakAfterSpec {
+            after: self.after,
+            from_phase: self.from_phase.clone(),
+            until_phase: self.until_phase.clone(),
+        }
     }
 }
 
