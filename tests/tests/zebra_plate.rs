@@ -55,8 +55,11 @@ fn angles(angle_deg: u32, controller: &str, edits: &[(&str, &str)]) -> Vec<f64> 
         .collect()
 }
 
+/// A case (plate angle, degrees; controller) with its mean and sd over seeds, degrees.
+type CaseStats = ((u32, &'static str), (f64, f64));
+
 /// Mean and sd of every case over seeds 1–5, with `edits` applied to every scenario.
-fn all_cases(edits: &[(&str, &str)]) -> Vec<((u32, &'static str), (f64, f64))> {
+fn all_cases(edits: &[(&str, &str)]) -> Vec<CaseStats> {
     let mut out = Vec::new();
     for deg in [0, 10] {
         for c in CONTROLLERS {
@@ -69,7 +72,8 @@ fn all_cases(edits: &[(&str, &str)]) -> Vec<((u32, &'static str), (f64, f64))> {
     out
 }
 
-fn stat(cases: &[((u32, &'static str), (f64, f64))], deg: u32, c: &str) -> (f64, f64) {
+/// The mean and sd of case (`deg`, `c`).
+fn stat(cases: &[CaseStats], deg: u32, c: &str) -> (f64, f64) {
     cases.iter().find(|(k, _)| *k == (deg, c)).unwrap().1
 }
 

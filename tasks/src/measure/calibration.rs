@@ -108,8 +108,9 @@ impl CalibrationMeter {
         }
         let sxx = s[2] - s[0] * s[0] / n;
         let sxy = s[3] - s[0] * s[1] / n;
-        // No spread in α: every pair at one centroid, a line through them is undefined.
-        if !(sxx > 1e-12 * n) {
+        // No spread in α (or a NaN): every pair at one centroid, a line through them
+        // is undefined.
+        if sxx.is_nan() || sxx <= 1e-12 * n {
             return None;
         }
         let slope = sxy / sxx;
