@@ -77,8 +77,8 @@ fn stat(cases: &[CaseStats], deg: u32, c: &str) -> (f64, f64) {
     cases.iter().find(|(k, _)| *k == (deg, c)).unwrap().1
 }
 
-// The metric reads the handle's turn relative to the gripper: the 10° presentation
-// reads about -10° uncorrected, so "at least 10°" is a mean at or below -10.
+// The metric reads the gripper's turn with respect to the handle: the 10° presentation
+// reads about +10° uncorrected.
 #[test]
 fn fig_4_4_the_four_controllers_at_0_and_10_degrees() {
     let cases = all_cases(&[]);
@@ -88,10 +88,10 @@ fn fig_4_4_the_four_controllers_at_0_and_10_degrees() {
         assert!(mean(0, c).abs() < 2.5, "0° {c}: {}", mean(0, c));
     }
     // At 10°: no feedback is not corrected, and the off-centre handle adds to it.
-    assert!(mean(10, "none") <= -10.0, "none: {}", mean(10, "none"));
+    assert!(mean(10, "none") >= 10.0, "none: {}", mean(10, "none"));
     // Servo float does not correct it: within 2.5° of the 10° presented.
     assert!(
-        (mean(10, "float") + 10.0).abs() <= 2.5,
+        (mean(10, "float") - 10.0).abs() <= 2.5,
         "float: {}",
         mean(10, "float")
     );

@@ -289,9 +289,11 @@ pub(crate) fn tool_to_object_angle_deg(truth: &GroundTruth) -> f64 {
     let (Some(tool), Some(object)) = (truth.tool_pose_in_base, truth.object_pose_in_base) else {
         return f64::NAN;
     };
-    // The object's face normal in the tool frame, seen along the tool's x axis.
+    // The object's face normal in the tool frame, seen along the tool's x axis: its
+    // angle from the jaw axis is the turn from the jaw axis to the normal, so the turn
+    // that takes the normal onto the jaw axis is minus it.
     let normal_in_tool = tool.rotation.inverse() * (object.rotation * nalgebra::Vector3::y());
-    let angle = normal_in_tool.z.atan2(normal_in_tool.y).to_degrees();
+    let angle = -normal_in_tool.z.atan2(normal_in_tool.y).to_degrees();
     // y and −y are the same pair of faces.
     if angle > 90.0 {
         angle - 180.0
@@ -358,11 +360,14 @@ mod tests {
         let id = UnitQuaternion::identity();
         let angle = |tool, object| tool_to_object_angle_deg(&truth(tool, object));
         assert!(angle(id, id).abs() < 1e-12);
-        assert!((angle(id, about_x(10.0)) - 10.0).abs() < 1e-9);
-        assert!((angle(about_x(-4.0), about_x(6.0)) - 10.0).abs() < 1e-9);
+        // The gripper with respect to the object: an object turned +10° about the
+        // tool's x leaves the gripper at −10° to it.
+        assert!((angle(id, about_x(10.0)) + 10.0).abs() < 1e-9);
+        assert!((angle(about_x(-4.0), about_x(6.0)) + 10.0).abs() < 1e-9);
+        assert!((angle(about_x(3.0), id) - 3.0).abs() < 1e-9);
         // The opposite face is the same grasp.
-        assert!((angle(id, about_x(190.0)) - 10.0).abs() < 1e-9);
-        assert!((angle(id, about_x(-175.0)) - 5.0).abs() < 1e-9);
+        assert!((angle(id, about_x(190.0)) + 10.0).abs() < 1e-9);
+        assert!((angle(id, about_x(-175.0)) + 5.0).abs() < 1e-9);
         // Without a tool pose there is no angle.
         let mut r = truth(id, id);
         r.tool_pose_in_base = None;
