@@ -110,6 +110,11 @@ pub fn metrics() -> Vec<ItemDoc> {
             "Grasp force at the last tick, N.",
         ),
         ItemDoc::positional(
+            "FinalSensedGraspForce",
+            "FinalSensedGraspForce",
+            "Sensed grasp force at the last tick (mean of both fingers' array sums), N.",
+        ),
+        ItemDoc::positional(
             "ObjectLift",
             "ObjectLift",
             "Height the object rose over the run, m.",

@@ -165,6 +165,10 @@ impl MetricMeter {
                 },
                 peak: f64::NAN,
             },
+            MetricSpec::FinalSensedGraspForce => MetricMeter::Last {
+                value: sensed_grasp_force_n,
+                last: f64::NAN,
+            },
             MetricSpec::FinalToolToObjectAngle => MetricMeter::Last {
                 value: |r| tool_to_object_angle_deg(&r.truth),
                 last: f64::NAN,
@@ -266,6 +270,19 @@ fn from_metrics(m: &MetricSpec, metrics: &Metrics) -> f64 {
         MetricSpec::FinalGraspForce => metrics.final_grasp_force_n,
         MetricSpec::ObjectLift => metrics.object_lift_m,
         MetricSpec::FinalObjectYaw => metrics.final_object_yaw_deg,
+        _ => f64::NAN,
+    }
+}
+
+/// The mean of both fingers' sensed contact forces on a row, N (NaN if either is
+/// missing).
+fn sensed_grasp_force_n(r: &TraceRow) -> f64 {
+    let [f0, f1] = r
+        .percepts
+        .fingers
+        .map(|f| f.contact_force_n.map(|s| s.value));
+    match (f0, f1) {
+        (Some(f0), Some(f1)) => 0.5 * (f0 + f1),
         _ => f64::NAN,
     }
 }

@@ -76,6 +76,11 @@ pub enum MetricSpec {
     PeakGraspForce,
     /// Grasp force at the last tick, N.
     FinalGraspForce,
+    /// Sensed grasp force at the last tick: the mean of both fingers' sensed contact
+    /// forces (each a tactile array's sum), N; NaN on a plant that does not sense them.
+    /// What a figure drawn from the arrays shows (Fig 4.7: "the total grasp force
+    /// computed by adding all the array elements"), calibration error included.
+    FinalSensedGraspForce,
     /// Height the object rose over the run, m.
     ObjectLift,
     /// Object yaw at the last tick, degrees.
