@@ -231,12 +231,13 @@ fn true_visual_speed(report: &RunReport) -> Vec<(f64, f64)> {
 
 /// The true visual speed on the last tick at or before `t_s`, m/s.
 fn speed_at(speed: &[(f64, f64)], t_s: f64) -> f64 {
+    // The ticks are in time order: the last one at or before `t_s`.
     speed
         .iter()
-        .filter(|(t, _)| *t <= t_s)
-        .map(|p| p.1)
-        .last()
-        .unwrap()
+        .rev()
+        .find(|(t, _)| *t <= t_s)
+        .expect("a tick before the time")
+        .1
 }
 
 #[test]
