@@ -181,6 +181,12 @@ pub fn metrics() -> Vec<ItemDoc> {
                   first finger to touch it, Fig 5.12).",
             ..PeakAfterSpec::DOC
         },
+        ItemDoc::positional(
+            "ObjectYawAtPhase",
+            "ObjectYawAtPhase(\"name\")",
+            "|Yaw| of the object when the named phase was first entered, degrees (where a \
+             tipped peg settled once grasped, Fig 5.12).",
+        ),
         ItemDoc {
             name: "PeakMountForce",
             syntax: Some("PeakMountForce(after: 0.0, from_phase: \"\", until_phase: \"\")"),
@@ -201,12 +207,6 @@ pub fn metrics() -> Vec<ItemDoc> {
             "The gripper's orientation with respect to the object at the last tick, degrees \
              (Fig 4.4): the turn about the tool's x axis (the fingertips' axis) from the \
              object's face normal (its y) to the jaw axis, folded into ±90°.",
-        ),
-        ItemDoc::positional(
-            "ObjectYawAtPhase",
-            "ObjectYawAtPhase(\"name\")",
-            "|Yaw| of the object when the named phase was first entered, degrees (where a \
-             tipped peg settled once grasped, Fig 5.12).",
         ),
         ItemDoc::positional(
             "Ratio",
