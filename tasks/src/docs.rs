@@ -110,6 +110,11 @@ pub fn metrics() -> Vec<ItemDoc> {
             "Grasp force at the last tick, N.",
         ),
         ItemDoc::positional(
+            "FinalSensedGraspForce",
+            "FinalSensedGraspForce",
+            "Sensed grasp force at the last tick (mean of both fingers' array sums), N.",
+        ),
+        ItemDoc::positional(
             "ObjectLift",
             "ObjectLift",
             "Height the object rose over the run, m.",
@@ -176,6 +181,12 @@ pub fn metrics() -> Vec<ItemDoc> {
                   first finger to touch it, Fig 5.12).",
             ..PeakAfterSpec::DOC
         },
+        ItemDoc::positional(
+            "ObjectYawAtPhase",
+            "ObjectYawAtPhase(\"name\")",
+            "|Yaw| of the object when the named phase was first entered, degrees (where a \
+             tipped peg settled once grasped, Fig 5.12).",
+        ),
         ItemDoc {
             name: "PeakMountForce",
             syntax: Some("PeakMountForce(after: 0.0, from_phase: \"\", until_phase: \"\")"),
@@ -198,12 +209,6 @@ pub fn metrics() -> Vec<ItemDoc> {
              object's face normal (its y) to the jaw axis, folded into ±90°.",
         ),
         AngleCalibrationSpec::DOC,
-        ItemDoc::positional(
-            "ObjectYawAtPhase",
-            "ObjectYawAtPhase(\"name\")",
-            "|Yaw| of the object when the named phase was first entered, degrees (where a \
-             tipped peg settled once grasped, Fig 5.12).",
-        ),
         ItemDoc::positional(
             "Ratio",
             "Ratio(metric, metric)",
