@@ -526,7 +526,8 @@ fn reproduce_json_has_exactly_the_documented_keys() {
 
 #[test]
 fn reproduce_over_seeds_gives_each_row_its_pass_count_and_spread() {
-    let out = deft(&["reproduce", "Fig 4.7", "--seeds", "3..5", "--json"]);
+    // The integrator's reach-and-grasp row, by its scenario's name.
+    let out = deft(&["reproduce", "reach-and-grasp", "--seeds", "3..5", "--json"]);
     assert_eq!(out.code, 0, "{}{}", out.stdout, out.stderr);
     let rows: Vec<serde_json::Map<String, serde_json::Value>> =
         serde_json::from_str(&out.stdout).unwrap();
