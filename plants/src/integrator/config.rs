@@ -6,6 +6,8 @@ use serde::Serialize;
 
 use deft_framework::{N_AXES, Nanos, SampleRate};
 
+use crate::sensors::tactile::TactileArrayConfig;
+
 /// Everything that defines an integrator plant. Units are in the field names.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct IntegratorConfig {
@@ -51,6 +53,9 @@ pub struct IntegratorConfig {
     pub gravity_m_s2: f64,
     /// The box between the jaws, if any. Default: [`BoxConfig::default`].
     pub object: Option<BoxConfig>,
+    /// Tactile fingertips in place of the pads: the array each carries (its outer
+    /// radius is the cylinder's; the pads' x extent its length). Default `None` (pads).
+    pub tactile_tips: Option<TactileArrayConfig>,
     /// The tool-pose sensor (encoders and kinematics).
     pub tool_pose_sensor: ToolPoseSensorConfig,
     /// The per-finger normal-force sensor.
@@ -79,6 +84,7 @@ impl Default for IntegratorConfig {
             contact_damping_n_s_per_m: 0.0,
             gravity_m_s2: 9.81,
             object: Some(BoxConfig::default()),
+            tactile_tips: None,
             tool_pose_sensor: ToolPoseSensorConfig::default(),
             finger_force_sensor: FingerForceSensorConfig::default(),
         }

@@ -14,6 +14,8 @@ use parry3d_f64::shape::Cuboid;
 
 use deft_framework::N_FINGERS;
 
+use super::config::IntegratorConfig;
+use super::tips::{TipLocation, TipShape};
 use crate::geometry::{point3_from_parry, pose3_to_parry, vec3_from_parry, vec3_to_parry};
 
 /// Where one pad overlaps the box (or touches it: a contact of zero depth).
@@ -27,13 +29,18 @@ pub struct PadContact {
     /// Centre of the overlap region in the base frame, taken as where the contact force
     /// acts: for a pad face pressed flat on a box face it is the centre of pressure.
     pub point_in_base: Point3<f64>,
+    /// Where on the fingertip it touches, for tactile fingertips (`None` on flat pads).
+    pub location: Option<TipLocation>,
 }
 
 /// The two finger pads, which sit on the jaws: finger 0's inner face at tool
-/// y = +opening/2, finger 1's at −opening/2, both centred on the tool x and z axes.
+/// y = +opening/2, finger 1's at −opening/2, both centred on the tool x and z axes; or,
+/// with tactile fingertips, a cylinder each whose contact surface is where the pad's
+/// inner face was (see [`super::tips`]).
 #[derive(Clone, Copy, Debug)]
 pub struct Pads {
     shape: Cuboid,
+    tips: Option<TipShape>,
 }
 
 impl Pads {
@@ -41,7 +48,25 @@ impl Pads {
     pub fn new(size_m: &Vector3<f64>) -> Self {
         Pads {
             shape: Cuboid::new(vec3_to_parry(&(size_m * 0.5))),
+            tips: None,
         }
+    }
+
+    /// The fingers of `config`: its pads, or cylindrical tactile fingertips of the
+    /// array's outer radius and the pads' length along tool x.
+    pub fn of(config: &IntegratorConfig) -> Self {
+        Pads {
+            tips: config.tactile_tips.as_ref().map(|array| TipShape {
+                radius_m: array.outer_radius_m(),
+                half_length_m: 0.5 * config.pad_size_m.x,
+            }),
+            ..Pads::new(&config.pad_size_m)
+        }
+    }
+
+    /// The tactile fingertips' shape, if the fingers are tactile.
+    pub fn tips(&self) -> Option<&TipShape> {
+        self.tips.as_ref()
     }
 
     /// Pose of pad `finger`'s centre in the tool frame at jaw opening `opening_m`.
@@ -60,6 +85,18 @@ impl Pads {
         box_shape: &Cuboid,
         box_in_base: &Isometry3<f64>,
     ) -> [Option<PadContact>; N_FINGERS] {
+        if let Some(tips) = &self.tips {
+            let half_m = vec3_from_parry(box_shape.half_extents);
+            return std::array::from_fn(|finger| {
+                let c = tips.contact(finger, tool_in_base, opening_m, &half_m, box_in_base)?;
+                Some(PadContact {
+                    penetration_m: c.penetration_m,
+                    normal_in_base: c.normal_in_base,
+                    point_in_base: c.point_in_base,
+                    location: Some(c.location),
+                })
+            });
+        }
         std::array::from_fn(|finger| {
             let pad_in_base = tool_in_base * self.pad_in_tool(finger, opening_m);
             cuboid_contact(&self.shape, &pad_in_base, box_shape, box_in_base)
@@ -108,6 +145,7 @@ fn cuboid_contact(
         penetration_m: -separation_m,
         normal_in_base: pad_in_base.rotation * vec3_from_parry(normal_in_pad),
         point_in_base: object_in_base * point3_from_parry(overlap.center()),
+        location: None,
     })
 }
 

@@ -12,6 +12,7 @@ use super::config::{BoxConfig, IntegratorConfig};
 use super::plant::IntegratorPlant;
 use super::start::start_overlap;
 use crate::form_time::{period, physics_step};
+use crate::sensors::tactile::TactileArrayConfig;
 
 deft_framework::form! {
     /// The tool frame as a velocity integrator (the robot model of §4.2.1) with optional
@@ -68,8 +69,24 @@ deft_framework::form! {
         finger_force_resolution: f64 = 0.001,
         /// The object between the jaws, or `None`.
         object: Option<ObjectForm> = Some(ObjectForm::Box(BoxForm::default())),
+        /// `Pads` (flat jaws, a force sensor each) or `Tactile` (the §3 tactile
+        /// fingertip on each jaw: a 15.7 mm cylinder along tool x with an 8×8 array and
+        /// a force sensor, so that tactile primitives run here too).
+        fingers: FingerChoice = FingerChoice::Pads,
     }
 }
+
+/// What the jaws carry.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename = "fingers")]
+pub enum FingerChoice {
+    /// Flat cuboid pads with a normal-force sensor each.
+    Pads,
+    /// Cylindrical tactile fingertips (see `tips.rs` for why cylinders).
+    Tactile,
+}
+
+deft_framework::form_value!(FingerChoice => "Pads | Tactile");
 
 /// An object in the world.
 #[derive(Clone, Debug, PartialEq, Deserialize)]
@@ -168,6 +185,10 @@ impl IntegratorForm {
             max_grip_force_n: self.max_grip_force,
             contact_stiffness_n_per_m: self.contact_stiffness,
             object,
+            tactile_tips: match self.fingers {
+                FingerChoice::Pads => None,
+                FingerChoice::Tactile => Some(TactileArrayConfig::default()),
+            },
             ..d
         };
         config.finger_force_sensor.rate = SampleRate {

@@ -19,9 +19,14 @@
 //!   jaws hold it (both pads touching and `μ·(f0 + f1) ≥ m·g`), then moves rigidly with
 //!   the tool; when the friction capacity drops below its weight it falls straight back
 //!   onto the table. The table stops a held box, and does not touch the fingers.
+//! - **Tactile fingertips** (optional, [`IntegratorConfig::tactile_tips`], `fingers:
+//!   Tactile` in a file): a 15.7 mm cylinder per jaw, axis along tool x, with the 8×8
+//!   array of `crate::sensors::tactile` (the planar hand's), in place of the pad; why
+//!   cylinders, and their contact, in `tips.rs`.
 //! - **Sensors**: `ToolPose` (pose and opening) and `FingerForce` (normal force per
 //!   finger, noisy and quantised), each a [`deft_framework::SampledChannel`] with its
-//!   own period, latency and seeded noise. No wrist sensor.
+//!   own period, latency and seeded noise; with tactile fingertips, `TactileArray`. No
+//!   wrist sensor.
 //! - **Truth**: box pose, the true normal force per pad, and the net force and torque
 //!   (about the box centre) the pads exert on the box: the normal forces plus, while the
 //!   box is held off the table, the friction carrying its weight.
@@ -37,9 +42,10 @@ mod kinematics;
 mod plant;
 mod sensors;
 mod start;
+mod tips;
 mod validate;
 
 pub use config::{BoxConfig, FingerForceSensorConfig, IntegratorConfig, ToolPoseSensorConfig};
-pub use form::{BoxForm, IntegratorForm, ObjectForm};
+pub use form::{BoxForm, FingerChoice, IntegratorForm, ObjectForm};
 pub use plant::IntegratorPlant;
 pub use validate::IntegratorConfigError;

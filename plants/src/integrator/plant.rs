@@ -3,8 +3,8 @@
 use nalgebra::{Isometry3, Vector3};
 
 use deft_framework::{
-    AxisSet, AxisVector, Command, GroundTruth, ModeSet, N_FINGERS, Nanos, Percepts, Plant,
-    PlantSpec, ToolState,
+    AxisSet, AxisVector, Command, ContactPoint, GroundTruth, ModeSet, N_FINGERS, Nanos, Percepts,
+    Plant, PlantSpec, ToolState,
 };
 
 use super::config::IntegratorConfig;
@@ -71,7 +71,17 @@ impl IntegratorPlant {
     /// A plant built from a validated `config`, reset with seed 0.
     pub fn new(config: IntegratorConfig) -> Result<Self, IntegratorConfigError> {
         config.validate()?;
-        let sensors = Sensors::new(&config.tool_pose_sensor, &config.finger_force_sensor, 0);
+        let sensors = Sensors::new(
+            &config.tool_pose_sensor,
+            &config.finger_force_sensor,
+            config.tactile_tips.as_ref(),
+            0,
+        )
+        .map_err(|e| IntegratorConfigError {
+            field: "tactile_tips",
+            value: e.to_string(),
+            requirement: "must describe a buildable tactile array",
+        })?;
         let spec = PlantSpec {
             name: "Integrator",
             actuated: AxisSet::ALL,
@@ -86,7 +96,7 @@ impl IntegratorPlant {
         let mut plant = IntegratorPlant {
             config,
             spec,
-            pads: Pads::new(&config.pad_size_m),
+            pads: Pads::of(&config),
             time_ns: 0,
             tool: ToolKinematics::initial(&config),
             object: config.object.as_ref().map(BoxState::initial),
@@ -204,8 +214,25 @@ impl IntegratorPlant {
                 opening_m: self.tool.opening_m,
             },
             contact_force_n: self.contact_force_n,
+            location: self.contacts.map(|c| c.and_then(|c| c.location)),
         };
         self.sensors.step(self.time_ns, &truth);
+    }
+}
+
+impl IntegratorPlant {
+    /// The true contact on each tactile fingertip (none on flat pads).
+    fn contact_points(&self) -> [Option<ContactPoint>; N_FINGERS] {
+        let radius_m = self.pads.tips().map(|t| t.radius_m);
+        self.contacts.map(|c| {
+            let at = c?.location?;
+            Some(ContactPoint {
+                angle_rad: at.angle_rad,
+                surface_radius_m: radius_m?,
+                axial_m: at.axial_m,
+                tangential_force_n: 0.0,
+            })
+        })
     }
 }
 
@@ -275,8 +302,9 @@ impl Plant for IntegratorPlant {
             contact_force_n: self.contact_force_n,
             force_on_object_n: force_n,
             torque_on_object_nm: torque_nm,
-            // Flat pads have no fingertip surface to locate a contact on.
-            contact_point: [None; N_FINGERS],
+            // Flat pads have no fingertip surface to locate a contact on; tactile
+            // fingertips do.
+            contact_point: self.contact_points(),
             ..GroundTruth::default()
         }
     }

@@ -33,7 +33,7 @@ pub(crate) struct StartOverlap {
 pub(crate) fn start_overlap(config: &IntegratorConfig) -> Option<StartOverlap> {
     let object = BoxState::initial(config.object.as_ref()?);
     let tool = &config.initial_tool_pose_in_base;
-    let contacts = Pads::new(&config.pad_size_m).contacts(
+    let contacts = Pads::of(config).contacts(
         tool,
         config.initial_opening_m,
         object.shape(),

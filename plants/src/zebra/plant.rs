@@ -12,7 +12,7 @@ use deft_framework::{
 };
 
 use super::arm::{Arm, ArmKinematics, JointVector, N_JOINTS};
-use super::cameras::StereoTracker;
+use super::cameras::{Scene, StereoTracker};
 use super::config::{ZebraConfigError, ZebraZeroConfig};
 use super::gripper::ScrewGripper;
 use super::interface::{FingertipPose, Occluder, OccluderShape, Occluders, TipLoad};
@@ -318,37 +318,54 @@ impl ZebraZeroPlant {
     /// where the true tool puts them, the object's where the world has them, hidden by
     /// the fingertips, the palm and the world's occluders.
     fn track(&mut self) {
-        let tool = self.arm.tool_in_base();
-        let object = self.world.features();
-        let mut points: [Option<Point3<f64>>; N_FEATURES] = [None; N_FEATURES];
-        let on_tool = |p: Vector3<f64>| Some(tool * Point3::from(p));
-        points[Feature::Setpoint.index()] = on_tool(Vector3::zeros());
-        points[Feature::ToolLineStart.index()] = on_tool(TOOL_LINE_START_IN_TOOL_M);
-        points[Feature::ToolLineEnd.index()] = on_tool(Vector3::zeros());
-        points[Feature::GraspPoint.index()] = object.grasp_point;
-        if let Some([start, end]) = object.edge {
-            points[Feature::EdgeStart.index()] = Some(start);
-            points[Feature::EdgeEnd.index()] = Some(end);
-        }
-        self.occluders.clear();
-        let half_length_m = 0.5 * self.config.world.fingertip.length_m;
-        for tip in &self.tips {
-            self.occluders.push(Occluder {
-                shape: OccluderShape::Capsule {
-                    half_height_m: half_length_m,
-                    radius_m: self.config.tip_radius_m(),
+        // The scene is assembled only when a frame is due (30 Hz), not on every 0.5 ms
+        // physics step: the closure borrows the fields it reads, the tracker its own.
+        let ZebraZeroPlant {
+            arm,
+            world,
+            tips,
+            config,
+            occluders,
+            tracker,
+            time_ns,
+            ..
+        } = self;
+        tracker.step(*time_ns, || {
+            let tool = arm.tool_in_base();
+            let object = world.features();
+            let mut points: [Option<Point3<f64>>; N_FEATURES] = [None; N_FEATURES];
+            let on_tool = |p: Vector3<f64>| Some(tool * Point3::from(p));
+            points[Feature::Setpoint.index()] = on_tool(Vector3::zeros());
+            points[Feature::ToolLineStart.index()] = on_tool(TOOL_LINE_START_IN_TOOL_M);
+            points[Feature::ToolLineEnd.index()] = on_tool(Vector3::zeros());
+            points[Feature::GraspPoint.index()] = object.grasp_point;
+            if let Some([start, end]) = object.edge {
+                points[Feature::EdgeStart.index()] = Some(start);
+                points[Feature::EdgeEnd.index()] = Some(end);
+            }
+            occluders.clear();
+            let half_length_m = 0.5 * config.world.fingertip.length_m;
+            for tip in tips.iter() {
+                occluders.push(Occluder {
+                    shape: OccluderShape::Capsule {
+                        half_height_m: half_length_m,
+                        radius_m: config.tip_radius_m(),
+                    },
+                    pose_in_base: tip.tip_in_base,
+                });
+            }
+            occluders.push(Occluder {
+                shape: OccluderShape::Cuboid {
+                    half_extents_m: PALM_HALF_EXTENTS_M,
                 },
-                pose_in_base: tip.tip_in_base,
+                pose_in_base: tool * Translation3::from(PALM_CENTRE_IN_TOOL_M),
             });
-        }
-        self.occluders.push(Occluder {
-            shape: OccluderShape::Cuboid {
-                half_extents_m: PALM_HALF_EXTENTS_M,
-            },
-            pose_in_base: tool * Translation3::from(PALM_CENTRE_IN_TOOL_M),
+            world.occluders(occluders);
+            Scene {
+                points_in_base: points,
+                occluders,
+            }
         });
-        self.world.occluders(&mut self.occluders);
-        self.tracker.step(self.time_ns, &points, &self.occluders);
     }
 
     /// The host's control step: the twist it resolves into joint rates.

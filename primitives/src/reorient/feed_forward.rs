@@ -7,8 +7,9 @@ use deft_framework::{Axis, AxisSet, Effort, Needs, Node, SensorKind, Status, Tic
 deft_framework::form! {
     /// The reorient primitive (§4.2.2, feed-forward): with one finger touching, measure
     /// the object's angle φ = α/ρ from the contact centroid once, then turn the tool
-    /// about x through that angle, open loop, at `rate`, so that the fingers meet the
-    /// object square (φ = 0). Done when the turn is complete. On the wx axis.
+    /// about the fingertips' axis through that angle, open loop, at `rate`, so that the
+    /// fingers meet the object square (φ = 0). Done when the turn is complete. On the
+    /// wx axis (wz on a planar plant, whose fingertip axes are its plane's normal).
     ReorientForm as "Reorient" {
         /// Turning rate, rad/s.
         #[check(positive)]
@@ -42,6 +43,9 @@ deft_framework::form! {
 #[derive(Clone, Debug)]
 pub struct Reorient {
     form: ReorientForm,
+    /// The command axis it turns about: the fingertips' axis (see
+    /// [`super::fingertip_axis`]).
+    axis: Axis,
     /// The latched angle to turn through, rad, once measured.
     goal_rad: Option<f64>,
     /// Rotation commanded so far, rad.
@@ -49,10 +53,17 @@ pub struct Reorient {
 }
 
 impl Reorient {
-    /// The node that runs `form`.
+    /// The node that runs `form`, turning about tool x (the fingertips' axis in the
+    /// tool frame of the Zebra-Zero and the integrator).
     pub fn new(form: ReorientForm) -> Self {
+        Self::about(form, Axis::Wx)
+    }
+
+    /// The node that runs `form`, turning about `axis` (a rotation axis).
+    pub fn about(form: ReorientForm, axis: Axis) -> Self {
         Reorient {
             form,
+            axis,
             goal_rad: None,
             turned_rad: 0.0,
         }
@@ -65,8 +76,9 @@ impl Reorient {
 }
 
 impl<V: Vocabulary> NodeForm<V> for ReorientForm {
-    fn build(&self, _: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {
-        Some(Box::new(Reorient::new(self.clone())))
+    fn build(&self, b: &mut dyn Builder<V>) -> Option<Box<dyn Node>> {
+        let axis = super::fingertip_axis(b.plant());
+        Some(Box::new(Reorient::about(self.clone(), axis)))
     }
 }
 
@@ -76,7 +88,7 @@ impl Node for Reorient {
     }
 
     fn needs(&self) -> Needs {
-        Needs::new(AxisSet::EMPTY.with(Axis::Wx), &[SensorKind::TactileArray])
+        Needs::new(AxisSet::EMPTY.with(self.axis), &[SensorKind::TactileArray])
     }
 
     fn start(&mut self, _: &TickContext) {
@@ -89,7 +101,7 @@ impl Node for Reorient {
             self.goal_rad = super::object_angle_rad(ctx.percepts, self.form.threshold);
         }
         let Some(goal) = self.goal_rad else {
-            effort.push_axis(Axis::Wx, 0.0);
+            effort.push_axis(self.axis, 0.0);
             return Status::Running;
         };
         let remaining = goal - self.turned_rad;
@@ -97,7 +109,7 @@ impl Node for Reorient {
         // `dt` comes from a whole number of nanoseconds: never NaN, zero only for a
         // zero period, which cannot integrate.
         if remaining == 0.0 || dt <= 0.0 {
-            effort.push_axis(Axis::Wx, 0.0);
+            effort.push_axis(self.axis, 0.0);
             return Status::done_if(remaining == 0.0);
         }
         // The last tick's rate is cut so that the commanded turn lands on the goal.
@@ -108,7 +120,7 @@ impl Node for Reorient {
         } else {
             self.turned_rad + step
         };
-        effort.push_axis(Axis::Wx, step / dt);
+        effort.push_axis(self.axis, step / dt);
         Status::Running
     }
 }

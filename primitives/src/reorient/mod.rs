@@ -46,9 +46,30 @@ pub use feed_forward::{Reorient, ReorientForm};
 pub use roll_about_contact::{RollAboutContact, RollAboutContactForm, contact_point_in_tool_m};
 pub use sensor_space::{SensorSpace, SensorSpaceForm};
 
-use deft_framework::{FingerPercepts, N_FINGERS, Percepts};
+use deft_framework::{Axis, FingerPercepts, N_FINGERS, Percepts, PlantSpec};
 
 use crate::perception::localize::Localizer;
+
+/// The rotation axis of the command space about which the fingertips' cylinders lie:
+/// tool x in the tool frame above (the Zebra-Zero, the integrator), and z on a planar
+/// plant, one that turns about z and not about x (the planar hand, whose fingertips'
+/// axes are its plane's normal, base z = its tool z). Its fingertip frames are the same
+/// mirror pair about that axis (finger 0: x_tip = −y_tool, y_tip = z_tip × x_tip; see
+/// `plants/src/hand/mod.rs`), so both fingers see θ = φ and the turn is +φ about it as
+/// derived above. With no plant known (a task checked on its own), tool x.
+///
+/// Chosen from what the plant actuates because [`PlantSpec`] carries no fingertip
+/// axis: a planar plant cannot turn about an axis in its plane, so the only rotation it
+/// actuates is about its normal, along which its round fingertips must lie for a planar
+/// grasp.
+pub fn fingertip_axis(plant: Option<&PlantSpec>) -> Axis {
+    match plant {
+        Some(spec) if !spec.actuated.contains(Axis::Wx) && spec.actuated.contains(Axis::Wz) => {
+            Axis::Wz
+        }
+        _ => Axis::Wx,
+    }
+}
 
 /// One finger's located contact: its angle φ = α/ρ and what it was measured with.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -14,8 +14,9 @@
 //!   loss while hidden or out of view, reacquisition delay, latency.
 //! - [`form`]: `Cameras(...)` as a scenario file writes it.
 //!
-//! The plant calls [`StereoTracker::step`] after each physics step with where the
-//! features truly are and what can hide them, and [`StereoTracker::read`] when it
+//! The plant calls [`StereoTracker::step`] after each physics step with a closure that
+//! gives where the features truly are and what can hide them (called only when a frame
+//! is due), and [`StereoTracker::read`] when it
 //! senses. Nothing here allocates after [`StereoTracker::new`].
 
 pub mod config;
@@ -29,4 +30,4 @@ mod tests;
 
 pub use config::{CameraConfig, CameraError};
 pub use form::CamerasForm;
-pub use tracker::StereoTracker;
+pub use tracker::{Scene, StereoTracker};

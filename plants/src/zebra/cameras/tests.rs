@@ -9,7 +9,7 @@ use deft_framework::{
 };
 
 use super::config::{CameraConfig, FRAME_PERIOD_NS};
-use super::tracker::StereoTracker;
+use super::tracker::{Scene, StereoTracker};
 use crate::zebra::interface::{Occluder, OccluderShape, Occluders};
 
 type Points = [Option<Point3<f64>>; N_FEATURES];
@@ -50,7 +50,10 @@ fn frame(
     points: &Points,
     occluders: &Occluders,
 ) -> VisionFrame {
-    tracker.step(k * FRAME_PERIOD_NS, points, occluders);
+    tracker.step(k * FRAME_PERIOD_NS, || Scene {
+        points_in_base: *points,
+        occluders,
+    });
     let s = tracker.read().unwrap();
     assert!(s.fresh && s.sampled_ns == k * FRAME_PERIOD_NS);
     s.value
@@ -301,7 +304,11 @@ fn frames_come_at_30_hz_and_arrive_50_ms_after_exposure() {
     let mut arrivals: Vec<(Nanos, Stamped<VisionFrame>)> = Vec::new();
     for i in 0..=1_050 {
         let now = i * step_ns;
-        tracker.step(now, &spread(), &Occluders::new());
+        let none = Occluders::new();
+        tracker.step(now, || Scene {
+            points_in_base: spread(),
+            occluders: &none,
+        });
         match tracker.read() {
             Some(s) if s.fresh => arrivals.push((now, s)),
             Some(_) => {}

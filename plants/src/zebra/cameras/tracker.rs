@@ -21,6 +21,16 @@ const PIXEL_STREAM: u64 = 0x5a45_4200;
 /// Noise stream of the calibration error.
 const CALIBRATION_STREAM: u64 = 0x5a45_4210;
 
+/// What the cameras image at one frame.
+#[derive(Clone, Copy, Debug)]
+pub struct Scene<'a> {
+    /// Where each feature truly is, base frame, m, indexed by `Feature::index` (`None`:
+    /// the scene has no such feature).
+    pub points_in_base: [Option<Point3<f64>>; N_FEATURES],
+    /// The bodies that can hide them.
+    pub occluders: &'a Occluders,
+}
+
 /// One camera's tracker of one feature.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Track {
@@ -74,15 +84,10 @@ impl StereoTracker {
         self.tracks = [[Track::Locked; N_FEATURES]; N_CAMERAS];
     }
 
-    /// Samples if a frame is due: `points_in_base[feature.index()]` is where each feature
-    /// truly is (None: the scene has no such feature); `occluders` are the bodies that
-    /// can hide them.
-    pub fn step(
-        &mut self,
-        now_ns: Nanos,
-        points_in_base: &[Option<Point3<f64>>; N_FEATURES],
-        occluders: &Occluders,
-    ) {
+    /// Samples if a frame is due, asking `scene` for what it images only then: the
+    /// scene is assembled at the frame rate (30 Hz), not on every physics step, as
+    /// [`SampledChannel::step`] measures only when a sample is due.
+    pub fn step<'s>(&mut self, now_ns: Nanos, scene: impl FnOnce() -> Scene<'s>) {
         let StereoTracker {
             config,
             truth,
@@ -92,6 +97,10 @@ impl StereoTracker {
             channel,
         } = self;
         channel.step(now_ns, || {
+            let Scene {
+                points_in_base,
+                occluders,
+            } = scene();
             let mut frame = VisionFrame {
                 rig: *calibrated,
                 pixels_px: [[None; N_FEATURES]; N_CAMERAS],
