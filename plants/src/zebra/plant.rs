@@ -52,6 +52,11 @@ pub struct ZebraZeroPlant {
     time_ns: Nanos,
     next_control_ns: Nanos,
     tool_velocity_in_base_m_s: Vector3<f64>,
+    /// The true tool pose and twist (linear, angular; base frame) at `time_ns`, from the
+    /// arm's state at the end of the last step: the next step starts from them instead
+    /// of running the kinematics again on joints nothing has moved since (the same
+    /// numbers, computed once per step instead of twice).
+    tool_now: (Isometry3<f64>, Vector3<f64>, Vector3<f64>),
     world: ZebraWorld,
     tracker: StereoTracker,
     occluders: Occluders,
@@ -227,6 +232,8 @@ impl ZebraZeroPlant {
             time_ns: 0,
             next_control_ns: 0,
             tool_velocity_in_base_m_s: Vector3::zeros(),
+            // Set from the arm by the reset below.
+            tool_now: (Isometry3::identity(), Vector3::zeros(), Vector3::zeros()),
             config,
         };
         plant.reset(0);
@@ -413,8 +420,7 @@ impl ZebraZeroPlant {
             }
         }
         let dt_s = deft_framework::nanos_to_seconds(dt_ns);
-        let tool = self.arm.tool_in_base();
-        let (v, w) = self.arm.tool_twist_in_base();
+        let (tool, v, w) = self.tool_now;
         let radius = self.config.tip_radius_m();
         let rate = self.gripper.opening_rate_m_s(&self.config.gripper);
         self.tips = fingertip_poses(&tool, &v, &w, self.gripper.opening_m, rate, radius);
@@ -441,7 +447,8 @@ impl ZebraZeroPlant {
             .step(&self.config.gripper, grip_rate, jaw_force_n, dt_s);
         self.time_ns += dt_ns;
         let tool_now = self.arm.tool_in_base();
-        let (v_now, _) = self.arm.tool_twist_in_base();
+        let (v_now, w_now) = self.arm.tool_twist_in_base();
+        self.tool_now = (tool_now, v_now, w_now);
         let acceleration = if dt_s > 0.0 {
             (v_now - self.tool_velocity_in_base_m_s) / dt_s
         } else {
@@ -460,6 +467,13 @@ impl ZebraZeroPlant {
             .step(self.time_ns, dt_s, &contact, &tool_now, &acceleration);
         self.sample();
         self.track();
+    }
+
+    /// Takes the true tool pose and twist from the arm's state (after it was moved other
+    /// than by a step).
+    fn refresh_tool_now(&mut self) {
+        let (v, w) = self.arm.tool_twist_in_base();
+        self.tool_now = (self.arm.tool_in_base(), v, w);
     }
 
     /// Lets the tool and tactile channels sample.
@@ -484,6 +498,7 @@ impl Plant for ZebraZeroPlant {
         self.time_ns = 0;
         self.next_control_ns = 0;
         self.arm.reset(&self.config.start_rad);
+        self.refresh_tool_now();
         self.gripper = ScrewGripper::at_rest(&self.config.gripper, self.config.start_opening_m);
         self.loads = [TipLoad::default(); N_FINGERS];
         self.applied_loads = [TipLoad::default(); N_FINGERS];
