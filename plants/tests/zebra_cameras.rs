@@ -4,7 +4,7 @@
 use nalgebra::{Isometry3, Point3, Vector3};
 
 use deft_framework::{Feature, N_FEATURES};
-use deft_plants::zebra::cameras::{CameraConfig, StereoTracker};
+use deft_plants::zebra::cameras::{CameraConfig, Scene, StereoTracker};
 use deft_plants::zebra::interface::{Occluder, OccluderShape, Occluders};
 
 mod counting_alloc;
@@ -45,7 +45,10 @@ fn step_and_read_do_not_allocate() {
     let (mut delivered, mut lost) = (0, 0);
     for i in 0..2_000u64 {
         let occluders = if (i / 200) % 2 == 0 { &blocker } else { &none };
-        tracker.step(i * 1_000_000, &points, occluders);
+        tracker.step(i * 1_000_000, || Scene {
+            points_in_base: points,
+            occluders,
+        });
         if let Some(s) = tracker.read().filter(|s| s.fresh) {
             match s.value.pixel(0, Feature::GraspPoint) {
                 Some(_) => delivered += 1,

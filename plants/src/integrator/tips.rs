@@ -100,7 +100,8 @@ impl TipShape {
                 (k, half_m[k] + r - c[k].abs())
             })
             .min_by(|x, y| x.1.total_cmp(&y.1))?;
-        if !(overlap_m >= 0.0) {
+        // Separated (or a non-finite pose): no contact.
+        if overlap_m.is_nan() || overlap_m < 0.0 {
             return None;
         }
         let n = Vector3::ith(k, if c[k] >= 0.0 { 1.0 } else { -1.0 });
