@@ -12,7 +12,7 @@ use deft_framework::{
 };
 
 use super::arm::{Arm, ArmKinematics, JointVector, N_JOINTS};
-use super::cameras::StereoTracker;
+use super::cameras::{Scene, StereoTracker};
 use super::config::{ZebraConfigError, ZebraZeroConfig};
 use super::gripper::ScrewGripper;
 use super::interface::{FingertipPose, Occluder, OccluderShape, Occluders, TipLoad};
@@ -52,6 +52,11 @@ pub struct ZebraZeroPlant {
     time_ns: Nanos,
     next_control_ns: Nanos,
     tool_velocity_in_base_m_s: Vector3<f64>,
+    /// The true tool pose and twist (linear, angular; base frame) at `time_ns`, from the
+    /// arm's state at the end of the last step: the next step starts from them instead
+    /// of running the kinematics again on joints nothing has moved since (the same
+    /// numbers, computed once per step instead of twice).
+    tool_now: (Isometry3<f64>, Vector3<f64>, Vector3<f64>),
     world: ZebraWorld,
     tracker: StereoTracker,
     occluders: Occluders,
@@ -227,6 +232,8 @@ impl ZebraZeroPlant {
             time_ns: 0,
             next_control_ns: 0,
             tool_velocity_in_base_m_s: Vector3::zeros(),
+            // Set from the arm by the reset below.
+            tool_now: (Isometry3::identity(), Vector3::zeros(), Vector3::zeros()),
             config,
         };
         plant.reset(0);
@@ -318,37 +325,54 @@ impl ZebraZeroPlant {
     /// where the true tool puts them, the object's where the world has them, hidden by
     /// the fingertips, the palm and the world's occluders.
     fn track(&mut self) {
-        let tool = self.arm.tool_in_base();
-        let object = self.world.features();
-        let mut points: [Option<Point3<f64>>; N_FEATURES] = [None; N_FEATURES];
-        let on_tool = |p: Vector3<f64>| Some(tool * Point3::from(p));
-        points[Feature::Setpoint.index()] = on_tool(Vector3::zeros());
-        points[Feature::ToolLineStart.index()] = on_tool(TOOL_LINE_START_IN_TOOL_M);
-        points[Feature::ToolLineEnd.index()] = on_tool(Vector3::zeros());
-        points[Feature::GraspPoint.index()] = object.grasp_point;
-        if let Some([start, end]) = object.edge {
-            points[Feature::EdgeStart.index()] = Some(start);
-            points[Feature::EdgeEnd.index()] = Some(end);
-        }
-        self.occluders.clear();
-        let half_length_m = 0.5 * self.config.world.fingertip.length_m;
-        for tip in &self.tips {
-            self.occluders.push(Occluder {
-                shape: OccluderShape::Capsule {
-                    half_height_m: half_length_m,
-                    radius_m: self.config.tip_radius_m(),
+        // The scene is assembled only when a frame is due (30 Hz), not on every 0.5 ms
+        // physics step: the closure borrows the fields it reads, the tracker its own.
+        let ZebraZeroPlant {
+            arm,
+            world,
+            tips,
+            config,
+            occluders,
+            tracker,
+            time_ns,
+            ..
+        } = self;
+        tracker.step(*time_ns, || {
+            let tool = arm.tool_in_base();
+            let object = world.features();
+            let mut points: [Option<Point3<f64>>; N_FEATURES] = [None; N_FEATURES];
+            let on_tool = |p: Vector3<f64>| Some(tool * Point3::from(p));
+            points[Feature::Setpoint.index()] = on_tool(Vector3::zeros());
+            points[Feature::ToolLineStart.index()] = on_tool(TOOL_LINE_START_IN_TOOL_M);
+            points[Feature::ToolLineEnd.index()] = on_tool(Vector3::zeros());
+            points[Feature::GraspPoint.index()] = object.grasp_point;
+            if let Some([start, end]) = object.edge {
+                points[Feature::EdgeStart.index()] = Some(start);
+                points[Feature::EdgeEnd.index()] = Some(end);
+            }
+            occluders.clear();
+            let half_length_m = 0.5 * config.world.fingertip.length_m;
+            for tip in tips.iter() {
+                occluders.push(Occluder {
+                    shape: OccluderShape::Capsule {
+                        half_height_m: half_length_m,
+                        radius_m: config.tip_radius_m(),
+                    },
+                    pose_in_base: tip.tip_in_base,
+                });
+            }
+            occluders.push(Occluder {
+                shape: OccluderShape::Cuboid {
+                    half_extents_m: PALM_HALF_EXTENTS_M,
                 },
-                pose_in_base: tip.tip_in_base,
+                pose_in_base: tool * Translation3::from(PALM_CENTRE_IN_TOOL_M),
             });
-        }
-        self.occluders.push(Occluder {
-            shape: OccluderShape::Cuboid {
-                half_extents_m: PALM_HALF_EXTENTS_M,
-            },
-            pose_in_base: tool * Translation3::from(PALM_CENTRE_IN_TOOL_M),
+            world.occluders(occluders);
+            Scene {
+                points_in_base: points,
+                occluders,
+            }
         });
-        self.world.occluders(&mut self.occluders);
-        self.tracker.step(self.time_ns, &points, &self.occluders);
     }
 
     /// The host's control step: the twist it resolves into joint rates.
@@ -396,8 +420,7 @@ impl ZebraZeroPlant {
             }
         }
         let dt_s = deft_framework::nanos_to_seconds(dt_ns);
-        let tool = self.arm.tool_in_base();
-        let (v, w) = self.arm.tool_twist_in_base();
+        let (tool, v, w) = self.tool_now;
         let radius = self.config.tip_radius_m();
         let rate = self.gripper.opening_rate_m_s(&self.config.gripper);
         self.tips = fingertip_poses(&tool, &v, &w, self.gripper.opening_m, rate, radius);
@@ -424,7 +447,8 @@ impl ZebraZeroPlant {
             .step(&self.config.gripper, grip_rate, jaw_force_n, dt_s);
         self.time_ns += dt_ns;
         let tool_now = self.arm.tool_in_base();
-        let (v_now, _) = self.arm.tool_twist_in_base();
+        let (v_now, w_now) = self.arm.tool_twist_in_base();
+        self.tool_now = (tool_now, v_now, w_now);
         let acceleration = if dt_s > 0.0 {
             (v_now - self.tool_velocity_in_base_m_s) / dt_s
         } else {
@@ -443,6 +467,13 @@ impl ZebraZeroPlant {
             .step(self.time_ns, dt_s, &contact, &tool_now, &acceleration);
         self.sample();
         self.track();
+    }
+
+    /// Takes the true tool pose and twist from the arm's state (after it was moved other
+    /// than by a step).
+    fn refresh_tool_now(&mut self) {
+        let (v, w) = self.arm.tool_twist_in_base();
+        self.tool_now = (self.arm.tool_in_base(), v, w);
     }
 
     /// Lets the tool and tactile channels sample.
@@ -467,6 +498,7 @@ impl Plant for ZebraZeroPlant {
         self.time_ns = 0;
         self.next_control_ns = 0;
         self.arm.reset(&self.config.start_rad);
+        self.refresh_tool_now();
         self.gripper = ScrewGripper::at_rest(&self.config.gripper, self.config.start_opening_m);
         self.loads = [TipLoad::default(); N_FINGERS];
         self.applied_loads = [TipLoad::default(); N_FINGERS];
