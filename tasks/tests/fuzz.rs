@@ -552,3 +552,15 @@ fn regression_a_direction_too_long_to_normalise_is_an_error_not_a_nan_command() 
     let err = load_scenario_text("direction", text).unwrap_err();
     assert!(err.contains("direction"), "{err}");
 }
+
+/// Found by the CI-sized run once the chapter-4 forms arrived (case 74039): the
+/// integrator's box placed at x = 1e308 m tripped parry's cuboid–cuboid separation
+/// assertion in the start-overlap query (a panic in a debug build). The box's position
+/// is now held within 100 m of the base, as the tool's is, at the field.
+#[test]
+fn regression_a_box_at_1e308_m_is_a_located_error_not_a_parry_panic() {
+    let text = "Scenario(\n    name: \"s\",\n    plant: Integrator(\n        object: Box(position: (1e308, 0.0)),\n    ),\n    task: Task(name: \"t\", root: MakeContact(speed: 0.01)),\n    duration: 1.0,\n)";
+    let err = load_scenario_text("far-box", text).expect_err("refused");
+    assert!(err.contains("`position` must lie within 100 m"), "{err}");
+    assert!(err.contains("case.scenario.ron:4:"), "{err}");
+}

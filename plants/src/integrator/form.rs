@@ -111,7 +111,9 @@ deft_framework::form! {
         /// Coulomb friction coefficient between the pads and the box.
         #[check(non_negative)]
         friction: f64 = 0.5,
-        /// Position of the box centre on the table, base x and y, m.
+        /// Position of the box centre on the table, base x and y, m (within 100 m of
+        /// the base).
+        #[check(on_the_table)]
         position: (f64, f64) = (0.0, 0.0),
         /// Rotation about base z, degrees.
         yaw_deg: f64 = 0.0,
@@ -133,6 +135,20 @@ fn positive_edges(name: &'static str, size: &(f64, f64, f64)) -> Result<(), Form
 
 /// How far from the base the tool may start, m, on each axis.
 const MAX_TOOL_DISTANCE_M: f64 = 100.0;
+
+/// The box stands on the table top, as near the base as the tool may start: one at
+/// 1e308 m tripped parry's cuboid–cuboid separation check in the start-overlap query
+/// (found by the fuzzer, case 74039 of seed 4166).
+fn on_the_table(name: &'static str, position: &(f64, f64)) -> Result<(), FormError> {
+    let (x, y) = *position;
+    if [x, y].iter().all(|c| c.abs() <= MAX_TOOL_DISTANCE_M) {
+        Ok(())
+    } else {
+        Err(FormError::new(format!(
+            "`{name}` must lie within {MAX_TOOL_DISTANCE_M} m of the base on each axis, got ({x}, {y})"
+        )))
+    }
+}
 
 impl IntegratorForm {
     /// The plant's configuration: the tool always points down, its z axis along
