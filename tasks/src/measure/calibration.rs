@@ -20,7 +20,8 @@
 use deft_framework::{N_FINGERS, TraceRow};
 use deft_primitives::perception::localize::{DEFAULT_THRESHOLD_FRACTION, PeakShape, all_estimates};
 
-use super::meter::{PhaseWindow, tool_to_object_angle_deg};
+use super::angle::tool_to_object_angle_deg;
+use super::window::PhaseWindow;
 use crate::spec::AngleCalibrationSpec;
 
 /// The calibration's pairs as running sums, and the window they are taken in.

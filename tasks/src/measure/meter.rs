@@ -8,15 +8,16 @@
 //! and [`super::stiffness`] feed these meters whole rows: each metric is computed in
 //! one place, whether the rows are streamed or kept.
 
-use deft_framework::{EventKind, GroundTruth, Metrics, Trace, TraceRow};
+use deft_framework::{EventKind, Metrics, Trace, TraceRow};
 
+use super::angle::tool_to_object_angle_deg;
 use super::calibration::CalibrationMeter;
 use super::localization::{ErrorMeter, Window};
 use super::signals::{self, SignalMeter, Windows};
 use super::slip::SlipMeter;
 use super::stiffness::{LoopQuantity, ProbeRecorder};
-use super::time_s;
-use crate::spec::{MetricSpec, PeakAfterSpec, SignalWindowSpec};
+use super::window::{PhaseWindow, in_phase};
+use crate::spec::{MetricSpec, SignalWindowSpec};
 
 /// One metric being measured.
 #[derive(Clone, Debug)]
@@ -298,96 +299,4 @@ fn sensed_grasp_force_n(r: &TraceRow) -> f64 {
 /// |Yaw| of an object pose about base z, degrees.
 fn abs_yaw_deg(pose: nalgebra::Isometry3<f64>) -> f64 {
     pose.rotation.euler_angles().2.to_degrees().abs()
-}
-
-/// The gripper's orientation with respect to the object, degrees (see
-/// [`MetricSpec::FinalToolToObjectAngle`]); NaN without a tool or an object pose.
-pub(crate) fn tool_to_object_angle_deg(truth: &GroundTruth) -> f64 {
-    let (Some(tool), Some(object)) = (truth.tool_pose_in_base, truth.object_pose_in_base) else {
-        return f64::NAN;
-    };
-    // The object's face normal in the tool frame, seen along the tool's x axis: its
-    // angle from the jaw axis is the turn from the jaw axis to the normal, so the turn
-    // that takes the normal onto the jaw axis is minus it.
-    let normal_in_tool = tool.rotation.inverse() * (object.rotation * nalgebra::Vector3::y());
-    let angle = -normal_in_tool.z.atan2(normal_in_tool.y).to_degrees();
-    // y and −y are the same pair of faces.
-    if angle > 90.0 {
-        angle - 180.0
-    } else if angle < -90.0 {
-        angle + 180.0
-    } else {
-        angle
-    }
-}
-
-/// Whether row `r` is in the phase `name`.
-fn in_phase(phase_names: &[String], r: &TraceRow, name: &str) -> bool {
-    r.phase
-        .is_some_and(|i| phase_names.get(usize::from(i)).is_some_and(|n| n == name))
-}
-
-/// The rows from the window's `from_phase` first being entered (the first row for "")
-/// to just before `until_phase` is first entered (the last row for ""), from `after`
-/// on. A named phase never entered leaves the window empty at the start, open at the
-/// end; an end entered before the start leaves it empty.
-#[derive(Clone, Debug)]
-pub struct PhaseWindow {
-    spec: PeakAfterSpec,
-    started: bool,
-    ended: bool,
-}
-
-impl PhaseWindow {
-    /// The window of `spec`, before the run.
-    pub fn new(spec: &PeakAfterSpec) -> PhaseWindow {
-        PhaseWindow {
-            spec: spec.clone(),
-            started: spec.from_phase.is_empty(),
-            ended: false,
-        }
-    }
-
-    /// Whether row `r`, the next of the run, is in the window.
-    pub fn contains(&mut self, phase_names: &[String], r: &TraceRow) -> bool {
-        let w = &self.spec;
-        self.ended |= !w.until_phase.is_empty() && in_phase(phase_names, r, &w.until_phase);
-        self.started |= !w.from_phase.is_empty() && in_phase(phase_names, r, &w.from_phase);
-        self.started && !self.ended && time_s(r) >= w.after
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use nalgebra::{Isometry3, UnitQuaternion, Vector3};
-
-    fn truth(tool: UnitQuaternion<f64>, object: UnitQuaternion<f64>) -> GroundTruth {
-        GroundTruth {
-            tool_pose_in_base: Some(Isometry3::from_parts(Vector3::zeros().into(), tool)),
-            object_pose_in_base: Some(Isometry3::from_parts(Vector3::x().into(), object)),
-            ..GroundTruth::default()
-        }
-    }
-
-    #[test]
-    fn the_tool_to_object_angle_is_the_turn_about_the_tools_x_folded_to_90_degrees() {
-        let about_x =
-            |deg: f64| UnitQuaternion::from_axis_angle(&Vector3::x_axis(), deg.to_radians());
-        let id = UnitQuaternion::identity();
-        let angle = |tool, object| tool_to_object_angle_deg(&truth(tool, object));
-        assert!(angle(id, id).abs() < 1e-12);
-        // The gripper with respect to the object: an object turned +10° about the
-        // tool's x leaves the gripper at −10° to it.
-        assert!((angle(id, about_x(10.0)) + 10.0).abs() < 1e-9);
-        assert!((angle(about_x(-4.0), about_x(6.0)) + 10.0).abs() < 1e-9);
-        assert!((angle(about_x(3.0), id) - 3.0).abs() < 1e-9);
-        // The opposite face is the same grasp.
-        assert!((angle(id, about_x(190.0)) + 10.0).abs() < 1e-9);
-        assert!((angle(id, about_x(-175.0)) + 5.0).abs() < 1e-9);
-        // Without a tool pose there is no angle.
-        let mut r = truth(id, id);
-        r.tool_pose_in_base = None;
-        assert!(tool_to_object_angle_deg(&r).is_nan());
-    }
 }

@@ -6,12 +6,14 @@
 //! numbers come out of the simulation, not out of the metric; each is measured as the
 //! run goes, row by row ([`meter`]), so judging a run needs none of its rows kept.
 
+pub mod angle;
 pub mod calibration;
 pub mod localization;
 pub mod meter;
 pub mod signals;
 pub mod slip;
 pub mod stiffness;
+pub mod window;
 
 use deft_framework::{TraceRow, nanos_to_seconds};
 
