@@ -26,11 +26,15 @@ pub fn scenario_with(file: &str, edits: &[(&str, &str)]) -> LoadedScenario {
     }
     let dir = path.parent().unwrap().to_string_lossy().into_owned();
     text = text.replace("task: \"", &format!("task: \"{dir}/"));
-    // One file per process, scenario and edit, so tests running at once do not meet.
+    // One file per call: tests running at once in one process may edit the same
+    // scenario the same way, and one writing the file while another reads it gave the
+    // reader an empty file.
+    static CALLS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     let mut tag = std::collections::hash_map::DefaultHasher::new();
     std::hash::Hash::hash(&(file, edits), &mut tag);
     let out = std::env::temp_dir().join(format!(
-        "deft_edited_{}_{:x}.scenario.ron",
+        "deft_edited_{}_{call}_{:x}.scenario.ron",
         std::process::id(),
         std::hash::Hasher::finish(&tag)
     ));

@@ -38,10 +38,14 @@ fn run_with_task(file: &str, seed: u64, task_edits: &[(&str, &str)]) -> RunRepor
         assert!(task.contains(from), "{task_name} has no `{from}`");
         task = task.replace(from, to);
     }
+    // One pair of files per call: tests running at once may make the same edit, and
+    // one writing a file while another reads it would hand the reader an empty file.
+    static CALLS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     let mut tag = std::collections::hash_map::DefaultHasher::new();
     std::hash::Hash::hash(&(file, task_edits), &mut tag);
     let stem = format!(
-        "deft_handoff_{}_{:x}",
+        "deft_handoff_{}_{call}_{:x}",
         std::process::id(),
         std::hash::Hasher::finish(&tag)
     );
