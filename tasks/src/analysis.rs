@@ -15,7 +15,7 @@ use deft_primitives::analysis::insertion::{self, TwoPointInsertion};
 use deft_primitives::analysis::{grasp_friction, stiffness_error};
 
 use crate::evaluate::ThesisRow;
-use crate::load::{Diagnostics, load};
+use crate::load::{Diagnostics, files_under, load};
 use crate::spec::BandSpec;
 
 /// How an analysis file's name ends.
@@ -330,21 +330,12 @@ pub fn load_analysis(path: &Path) -> Result<AnalysisSpec, Diagnostics> {
 
 /// Every `*.analysis.ron` under `dir`, sorted.
 pub fn analysis_files(dir: &Path) -> Vec<PathBuf> {
-    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
-        let Ok(entries) = std::fs::read_dir(dir) else {
-            return;
-        };
-        for entry in entries.flatten() {
-            let path = entry.path();
-            if path.is_dir() {
-                walk(&path, out);
-            } else if path.to_string_lossy().ends_with(ANALYSIS_SUFFIX) {
-                out.push(path);
-            }
-        }
-    }
     let mut found = Vec::new();
-    walk(dir, &mut found);
+    files_under(
+        dir,
+        &|p| p.to_string_lossy().ends_with(ANALYSIS_SUFFIX),
+        &mut found,
+    );
     found.sort();
     found
 }

@@ -2,7 +2,7 @@
 //! value checks located at the offending line and column.
 
 use std::fmt;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use serde::de::DeserializeOwned;
 
@@ -132,6 +132,23 @@ pub fn sniff(file: &SourceFile) -> Result<FileKind, Diagnostic> {
                 d = d.with_help(help);
             }
             Err(d)
+        }
+    }
+}
+
+/// Pushes every file under `dir`, at any depth, that `keep` accepts onto `out`, in the
+/// order the directory gives (callers sort); a folder that cannot be read adds nothing.
+/// How the library's scenarios, node tests, analysis and comparison files are found.
+pub fn files_under(dir: &Path, keep: &dyn Fn(&Path) -> bool, out: &mut Vec<PathBuf>) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let path = entry.path();
+        if path.is_dir() {
+            files_under(&path, keep, out);
+        } else if keep(&path) {
+            out.push(path);
         }
     }
 }

@@ -4,7 +4,7 @@ use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 
 use crate::evaluate::{RunReport, run};
-use crate::load::Diagnostics;
+use crate::load::{Diagnostics, files_under};
 use crate::parallel::map_in_order;
 use crate::scenario::load_scenario;
 
@@ -15,7 +15,7 @@ pub fn collect_scenarios(paths: &[PathBuf]) -> Result<Vec<PathBuf>, Vec<PathBuf>
     let mut missing = Vec::new();
     for p in paths {
         if p.is_dir() {
-            walk(p, &mut found);
+            files_under(p, &is_runnable, &mut found);
         } else if p.is_file() {
             found.push(p.clone());
         } else {
@@ -28,20 +28,6 @@ pub fn collect_scenarios(paths: &[PathBuf]) -> Result<Vec<PathBuf>, Vec<PathBuf>
     found.sort();
     found.dedup();
     Ok(found)
-}
-
-fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    for entry in entries.flatten() {
-        let path = entry.path();
-        if path.is_dir() {
-            walk(&path, out);
-        } else if is_runnable(&path) {
-            out.push(path);
-        }
-    }
 }
 
 /// Whether `deft test` runs the file: a scenario or a node test.

@@ -30,7 +30,7 @@ pub use spec::{
 };
 
 use crate::evaluate::{Rows, ThesisRow, run_with};
-use crate::load::{Diagnostics, load};
+use crate::load::{Diagnostics, files_under, load};
 use crate::parallel::map_in_order;
 use crate::scenario::load_scenario;
 use crate::source::Diagnostic;
@@ -216,21 +216,12 @@ fn evaluate(metric: &ComparisonMetric, comparison: &Comparison, values: &Measure
 
 /// Every `*.comparison.ron` under `dir`, sorted.
 pub fn comparison_files(dir: &Path) -> Vec<PathBuf> {
-    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
-        let Ok(entries) = std::fs::read_dir(dir) else {
-            return;
-        };
-        for entry in entries.flatten() {
-            let path = entry.path();
-            if path.is_dir() {
-                walk(&path, out);
-            } else if path.to_string_lossy().ends_with(COMPARISON_SUFFIX) {
-                out.push(path);
-            }
-        }
-    }
     let mut found = Vec::new();
-    walk(dir, &mut found);
+    files_under(
+        dir,
+        &|p| p.to_string_lossy().ends_with(COMPARISON_SUFFIX),
+        &mut found,
+    );
     found.sort();
     found
 }
