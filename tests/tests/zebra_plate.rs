@@ -105,12 +105,69 @@ fn fig_4_4_the_four_controllers_at_0_and_10_degrees() {
     assert!(mean(10, "float").abs() <= mean(10, "none").abs() + 0.5);
 }
 
+/// Every link centred in its backlash on every seed (the plant's start before it was
+/// seeded), written into the plant.
+const CENTRED: (&str, &str) = (
+    "plant: ZebraZero(",
+    "plant: ZebraZero(arm: Arm(backlash_start: Centred), ",
+);
+
+/// The no-feedback task cut to its approach: the tool stops 35 mm back from the
+/// handle's centre, before anything touches it.
+const APPROACH_ONLY: (&str, &str) = (
+    "task: \"plate_none.task.ron\",",
+    "task: Task(name: \"plate-approach\", root: MoveTo(target: (0.455, -0.003, 0.0475), \
+     gain: 2.0, speed: 0.02, tolerance: 0.0005)),",
+);
+
+/// The task cut to nothing: done at the first tick, the tool where the run starts it.
+const START_ONLY: (&str, &str) = (
+    "task: \"plate_none.task.ron\",",
+    "task: Task(name: \"plate-start\", root: MoveTo(target: (0.44, 0.0, 0.0475), \
+     gain: 2.0, speed: 0.02, tolerance: 0.01)),",
+);
+
+/// Where each gear starts in its backlash is the run's seed's: at time 0 the true tool
+/// is turned about the fingertip axis off the encoders' pose by the base's and the
+/// wrist yaw joint's draws (uniform over ±0.15° and ±0.3°), differently on each seed,
+/// where a centred arm starts alike on every seed. The approach then takes that up: the
+/// tool's 15 mm travel turns both yaw joints and drives their links against the same
+/// flanks whatever the start, so before anything touches the handle the seeded tool is
+/// turned alike on every seed again. This is why seeding the start does not widen
+/// Fig 4.4's spread (see docs/thesis-bands.md, Discrepancies 22).
+#[test]
+fn fig_4_4_the_seeded_backlash_start_is_taken_up_by_the_approach() {
+    let sd_of = |edits: &[(&str, &str)]| mean_sd(&angles(10, "none", edits));
+    let (_, seeded_start) = sd_of(&[START_ONLY]);
+    let (_, centred_start) = sd_of(&[START_ONLY, CENTRED]);
+    let (seeded_mean, seeded_approach) = sd_of(&[APPROACH_ONLY]);
+    let (centred_mean, centred_approach) = sd_of(&[APPROACH_ONLY, CENTRED]);
+    eprintln!(
+        "sd at the start {seeded_start:.4}° seeded, {centred_start:.4}° centred; after the \
+         approach {seeded_approach:.4}° seeded, {centred_approach:.4}° centred"
+    );
+    // sd of the sum of the two uniform draws: √(0.3² + 0.6²)/√12 = 0.19°.
+    assert!(
+        (0.05..0.4).contains(&seeded_start),
+        "seeded start: {seeded_start}"
+    );
+    assert!(centred_start < 1e-6, "centred start: {centred_start}");
+    assert!(
+        seeded_approach < 0.05 * seeded_start,
+        "after the approach {seeded_approach} against {seeded_start} at the start"
+    );
+    assert!(
+        (seeded_mean - centred_mean).abs() < 0.01 && centred_approach < 0.01,
+        "approach: {seeded_mean} seeded, {centred_mean} centred"
+    );
+}
+
 /// The arm's backlash and friction in the result: with ideal drives the uncorrected
 /// grasps at 10° end nearer the 10° presented (the off-centre handle's push turns the
 /// tool through the wrist's backlash), and the 0° grasps nearer 0. (The spread over
-/// seeds is not the arm's: its friction and backlash are the same on every seed, and
-/// every run starts with each gear centred in its backlash, so the spread comes from
-/// the arrays' noise through the controllers; see the report.)
+/// seeds is barely the arm's: its friction is the same on every seed, and the grasp's
+/// loads take up the dead zones whatever the seeded start left, so the spread comes
+/// mostly from the arrays' noise through the controllers; see the test above.)
 #[test]
 fn fig_4_4_ideal_drives_take_the_backlash_out_of_the_uncorrected_grasps() {
     let real = all_cases(&[]);

@@ -9,7 +9,7 @@ use deft_framework::form::check::{
 use deft_framework::form::{Documented, FormError, ItemDoc, PlantForm, Seg};
 use deft_framework::{Plant, SampleRate};
 
-use super::arm::N_JOINTS;
+use super::arm::{BacklashStart, N_JOINTS};
 use super::cameras::CamerasForm;
 use super::config::{ZebraZeroConfig, zebra_tactile_array};
 use super::plant::ZebraZeroPlant;
@@ -96,6 +96,24 @@ deft_framework::form! {
         /// Encoder resolution at the output, rad (0: exact).
         #[check(non_negative)]
         encoder_resolution: f64 = 3.141592653589793e-5,
+        /// Where each link starts inside its gear's backlash: `Seeded` (drawn from the
+        /// run's seed, uniformly over the dead zone, per joint) or `Centred` (every
+        /// link in the middle, the same on every seed).
+        backlash_start: BacklashStartForm = BacklashStartForm::Seeded,
+    }
+}
+
+deft_framework::form_enum! {
+    /// Where each link of the arm starts inside its gear's backlash at time 0.
+    BacklashStartForm as "Seeded | Centred" {
+        /// Drawn from the run's seed, independently per joint and uniformly over the
+        /// whole dead zone: a real arm's gears rest wherever the previous motion left
+        /// them, which nobody knows at the start of a trial (§4.3.3: "variations ...
+        /// due to friction and backlash of the robot").
+        Seeded;
+        /// Every link in the middle of its backlash on every seed: an arm with no
+        /// history, for comparing runs without the backlash's trial-to-trial spread.
+        Centred;
     }
 }
 
@@ -269,6 +287,10 @@ impl ZebraZeroForm {
             *joint = joint.with_bandwidth(a.servo_bandwidth_hz);
         }
         c.encoder_resolution_rad = a.encoder_resolution;
+        c.arm.backlash_start = match a.backlash_start {
+            BacklashStartForm::Seeded => BacklashStart::Seeded,
+            BacklashStartForm::Centred => BacklashStart::Centred,
+        };
         let g = &self.gripper;
         c.gripper.motor_inertia_kg_m2 = g.motor_inertia;
         c.gripper.torque_limit_nm = g.torque_limit;

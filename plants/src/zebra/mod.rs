@@ -46,5 +46,7 @@ pub use config::{
     DEFAULT_CABLE_GAIN_FACTOR, DEFAULT_CABLE_NOISE_SIGMA_V, ForceFloatConfig, ZebraConfigError,
     ZebraZeroConfig, zebra_tactile_array,
 };
-pub use form::{ArmForm, ForceFloatForm, GripperForm, TipsForm, WristForm, ZebraZeroForm};
+pub use form::{
+    ArmForm, BacklashStartForm, ForceFloatForm, GripperForm, TipsForm, WristForm, ZebraZeroForm,
+};
 pub use plant::{ARM_JOINTS, ZebraZeroPlant, fingertip_poses};

@@ -188,7 +188,7 @@ impl ZebraZeroPlant {
             tactile,
             config.tactile_tare_scans,
         );
-        let arm = Arm::new(config.arm, &config.start_rad);
+        let arm = Arm::new(config.arm, &config.start_rad, 0);
         let wrist = WristSensor::new(&config.wrist, &arm.tool_in_base());
         let mut specs = sensors.specs();
         specs.push(SensorSpec {
@@ -497,7 +497,7 @@ impl Plant for ZebraZeroPlant {
     fn reset(&mut self, seed: u64) {
         self.time_ns = 0;
         self.next_control_ns = 0;
-        self.arm.reset(&self.config.start_rad);
+        self.arm.reset(&self.config.start_rad, seed);
         self.refresh_tool_now();
         self.gripper = ScrewGripper::at_rest(&self.config.gripper, self.config.start_opening_m);
         self.loads = [TipLoad::default(); N_FINGERS];

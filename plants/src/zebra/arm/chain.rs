@@ -6,6 +6,7 @@ use super::config::{ArmConfig, N_JOINTS};
 use super::drive::JointDrive;
 use super::kinematics::{ArmKinematics, JointVector};
 use super::resolve::{Resolution, resolve_twist};
+use super::settle::link_offsets_in_backlash;
 
 /// The arm: its geometry, the joint drives, and the set-points the host last sent.
 #[derive(Clone, Debug)]
@@ -17,19 +18,26 @@ pub struct Arm {
 }
 
 impl Arm {
-    /// The arm of `config` at rest at `start_rad` (call [`ArmConfig::check`] first).
-    pub fn new(config: ArmConfig, start_rad: &JointVector) -> Self {
-        Arm {
+    /// The arm of `config` at rest at `start_rad`, as [`Arm::reset`] leaves it with
+    /// `seed` (call [`ArmConfig::check`] first).
+    pub fn new(config: ArmConfig, start_rad: &JointVector, seed: u64) -> Self {
+        let mut arm = Arm {
             kinematics: ArmKinematics::new(&config),
             config,
             joints: start_rad.map(JointDrive::at_rest),
             setpoint: Resolution::default(),
-        }
+        };
+        arm.reset(start_rad, seed);
+        arm
     }
 
-    /// Back at rest at `start_rad`, no set-point.
-    pub fn reset(&mut self, start_rad: &JointVector) {
-        self.joints = start_rad.map(JointDrive::at_rest);
+    /// Back at rest with the encoders at `start_rad`, no set-point, each link where
+    /// `config.backlash_start` puts it inside its backlash for the run seeded `seed`
+    /// (see [`link_offsets_in_backlash`]).
+    pub fn reset(&mut self, start_rad: &JointVector, seed: u64) {
+        let offsets = link_offsets_in_backlash(&self.config, seed);
+        self.joints =
+            std::array::from_fn(|i| JointDrive::at_rest_in_backlash(start_rad[i], offsets[i]));
         self.setpoint = Resolution::default();
     }
 

@@ -6,6 +6,7 @@ use std::f64::consts::FRAC_PI_2;
 
 use nalgebra::Vector3;
 
+use super::settle::BacklashStart;
 use crate::config_check::{InvalidField, finite, non_negative, positive, reject};
 
 /// Number of arm joints.
@@ -115,6 +116,10 @@ pub struct ArmConfig {
     pub max_damping: f64,
     /// How close to a position limit a joint counts as at it, rad. Default 0.5°.
     pub limit_margin_rad: f64,
+    /// Where each link starts inside its backlash at a reset. Default
+    /// [`BacklashStart::Seeded`]: drawn from the run's seed, as a real arm's gears rest
+    /// wherever the previous motion left them.
+    pub backlash_start: BacklashStart,
 }
 
 /// The servo bandwidth of the default joints, Hz: 15, in the 10–20 Hz a geared
@@ -202,6 +207,7 @@ impl Default for ArmConfig {
             singular_threshold: 0.04,
             max_damping: 0.04,
             limit_margin_rad: 0.5f64.to_radians(),
+            backlash_start: BacklashStart::Seeded,
         }
     }
 }

@@ -60,9 +60,16 @@ pub struct JointDrive {
 impl JointDrive {
     /// At rest at `angle_rad`, the link in the middle of the backlash.
     pub fn at_rest(angle_rad: f64) -> Self {
+        JointDrive::at_rest_in_backlash(angle_rad, 0.0)
+    }
+
+    /// At rest with the motor (encoder) and the servo's reference at `angle_rad` and
+    /// the link `link_offset_rad` from it (inside the backlash for `|offset| ≤ b/2`:
+    /// then the gear passes no torque and the link's bearing friction holds it there).
+    pub fn at_rest_in_backlash(angle_rad: f64, link_offset_rad: f64) -> Self {
         JointDrive {
             motor_rad: angle_rad,
-            link_rad: angle_rad,
+            link_rad: angle_rad + link_offset_rad,
             reference_rad: angle_rad,
             ..JointDrive::default()
         }

@@ -2,6 +2,7 @@
 //! joint drives (friction dead band, backlash, bandwidth), the screw gripper, the wrist
 //! sensor, force-float and the plant as a whole.
 
+mod backlash_start;
 mod drive;
 mod gripper;
 mod kinematics;
