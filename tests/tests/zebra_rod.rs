@@ -1,8 +1,8 @@
 //! The rod grasp of §4.3.2–4.3.3 end to end (Figs 4.5–4.8, NUMBERS.md §4) on the
 //! Zebra-Zero, seeds 1–5: vision then touch (`zebra/rod_touch`) against vision then
 //! force-float (`zebra/rod_float`), and with the physics behind each row removed: the
-//! gripper motor's inertia, the rod's off-centre and yawed presentation, the screw's
-//! velocity-servo stall, the hand-over rule.
+//! gripper motor's inertia, the rod's off-centre and yawed presentation, Reorient's
+//! back-off, the screw's velocity-servo stall, the hand-over rule.
 //!
 //! The rows deft does not reproduce (open in the scenarios) are pinned here at what the
 //! simulation measures, so a change to the plant that moves them is seen; the thesis's
@@ -77,11 +77,10 @@ fn fig_4_7_4_8_rows_for_seeds_1_to_5() {
             (1.15..1.35).contains(&(sensed / true_n)),
             "seed {seed}: {sensed} / {true_n}"
         );
+        // Fig 4.8 left, both in band (NUMBERS §4: 0.25–1.0 N, 0.05–0.2 N·m).
         let (force, torque) = disturbance(&touch, "tactile");
-        // Fig 4.8 left torque, in band; the force (open row) is pinned where it is:
-        // Reorient's turn drags the rod along its axis through the stuck skin.
+        assert!((0.25..=1.0).contains(&force), "seed {seed}: {force} N");
         assert!((0.05..=0.2).contains(&torque), "seed {seed}: {torque} N·m");
-        assert!((0.9..1.25).contains(&force), "seed {seed}: {force} N");
 
         let float = run_with(FLOAT, seed, &[]);
         // Fig 4.7 right: without touch the screw closes until it stalls (NUMBERS: 4–12 N).
@@ -97,8 +96,9 @@ fn fig_4_7_4_8_rows_for_seeds_1_to_5() {
 }
 
 #[test]
-#[ignore = "open (docs/thesis-bands.md): deft's force-float disturbs the rod no more than \
-            touch does (force ratio ≈ 1.3, torque ≈ 1.0, thesis ≤ 0.6 and ≤ 0.3)"]
+#[ignore = "open (docs/thesis-bands.md): deft's force-float disturbs the rod too little \
+            (seed-mean ratios, touch over force-float: force 0.61, torque 0.49; thesis ≤ 0.6 \
+            and ≤ 0.3)"]
 fn fig_4_8_tactile_is_gentler_than_force_float() {
     let (mut forces, mut torques) = (Vec::new(), Vec::new());
     for seed in SEEDS {
@@ -174,23 +174,43 @@ fn fig_4_8_the_disturbance_comes_from_the_rods_offset_and_yaw() {
     let centred = (task_line, centred_task.as_str());
     let aligned = ("yaw_deg: 185.0", "yaw_deg: 180.0");
     let seed = 1;
-    let (force, torque) = disturbance(&run_with(TOUCH, seed, &[]), "tactile");
+    let (force, _) = disturbance(&run_with(TOUCH, seed, &[]), "tactile");
     // Exactly centred and aligned, the vision leaves the rod where the jaws close
     // symmetrically: equal forces, nothing on the mount.
     let (f, t) = disturbance(&run_with(TOUCH, seed, &[centred, aligned]), "tactile");
     assert!(f < 0.05 && t < 0.01, "centred and aligned: {f} N, {t} N·m");
-    // Aligned but off-centre: the first contact and the second finger's approach only.
-    let (f_aligned, t_aligned) = disturbance(&run_with(TOUCH, seed, &[aligned]), "tactile");
-    assert!(
-        f_aligned < 0.6 * force && t_aligned < 0.6 * torque,
-        "aligned: {f_aligned} N, {t_aligned} N·m against {force} N, {torque} N·m"
+    // Each alone pushes the rod: off-centre, the first finger arrives early; yawed, it
+    // touches on the turned face first (measured, seed 1: 0.44 N and 0.41 N, against
+    // 0.53 N with both).
+    for (what, edit) in [("aligned", aligned), ("centred", centred)] {
+        let (f, _) = disturbance(&run_with(TOUCH, seed, &[edit]), "tactile");
+        assert!(
+            (0.25..=force + 1e-9).contains(&f),
+            "{what}: {f} N against {force} N"
+        );
+    }
+}
+
+#[test]
+fn fig_4_8_turning_in_contact_drags_the_rod() {
+    // Reorient backs the jaws off before it turns (§4.2.2: "the sensor temporarily
+    // breaks contact"); turning in contact instead, the arm's drives swing the pressing
+    // finger into the rod at the turn's start and the skin drags it: the peak doubles
+    // (measured, seed 1: 1.04 N against 0.53 N) and leaves the band.
+    let in_contact = inline_touch_task(
+        "Reorient(rate: 0.1, threshold: 0.15)",
+        "Reorient(rate: 0.1, threshold: 0.15, backoff: 0.0)",
     );
-    // Centred but yawed: the turn still drags the rod, less.
-    let (f_centred, _) = disturbance(&run_with(TOUCH, seed, &[centred]), "tactile");
-    assert!(
-        f_centred < force,
-        "centred: {f_centred} N against {force} N"
-    );
+    let task_line = "task: \"rod_touch.task.ron\",";
+    for seed in 1..=2 {
+        let (backed_off, _) = disturbance(&run_with(TOUCH, seed, &[]), "tactile");
+        let edit = (task_line, in_contact.as_str());
+        let (turned_in_contact, _) = disturbance(&run_with(TOUCH, seed, &[edit]), "tactile");
+        assert!(
+            turned_in_contact > 1.5 * backed_off && turned_in_contact > 1.0,
+            "seed {seed}: {turned_in_contact} N in contact, {backed_off} N backed off"
+        );
+    }
 }
 
 #[test]
