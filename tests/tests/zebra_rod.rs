@@ -69,9 +69,10 @@ fn fig_4_7_4_8_rows_for_seeds_1_to_5() {
         // little above (NUMBERS §4: +0.6 / −0.2 N).
         let sensed = row(&touch, "final grasp force with tactile, array sum");
         assert!((2.2..=2.8).contains(&sensed), "seed {seed}: {sensed} N");
-        // The true force (open row): the arrays read this point contact 15–30 % high,
-        // so the servo leaves the true force below the target it senses.
-        let true_n = row(&touch, "final grasp force with tactile, true");
+        // The true force (not a thesis quantity: Fig 4.7 plots the array sum): the
+        // arrays read this point contact 15–30 % high, so the servo leaves the true
+        // force below the target it senses.
+        let true_n = touch.metrics.final_grasp_force_n;
         assert!((1.7..2.1).contains(&true_n), "seed {seed}: true {true_n} N");
         assert!(
             (1.15..1.35).contains(&(sensed / true_n)),
