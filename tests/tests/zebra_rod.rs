@@ -16,6 +16,15 @@ const TOUCH: &str = "zebra/rod_touch.scenario.ron";
 const FLOAT: &str = "zebra/rod_float.scenario.ron";
 const SEEDS: std::ops::RangeInclusive<u64> = 1..=5;
 
+/// Every link centred in its backlash on every seed, written into the plant: for the
+/// tests that take one mechanism out and compare, so that the arm's seeded start (the base
+/// joint's 0.3° dead zone alone is 2.3 mm at the tool's 0.44 m reach) is not a second
+/// difference between the runs.
+const BACKLASH_CENTRED: (&str, &str) = (
+    "plant: ZebraZero(",
+    "plant: ZebraZero(arm: Arm(backlash_start: Centred), ",
+);
+
 /// Runs shipped scenario `file` at `seed` with `edits` (text replacements) applied; it
 /// must succeed.
 fn run_with(file: &str, seed: u64, edits: &[(&str, &str)]) -> RunReport {
@@ -98,7 +107,7 @@ fn fig_4_7_4_8_rows_for_seeds_1_to_5() {
 
 #[test]
 #[ignore = "open (docs/thesis-bands.md): deft's force-float disturbs the rod too little \
-            (seed-mean ratios, touch over force-float: force 0.61, torque 0.49; thesis ≤ 0.6 \
+            (seed-mean ratios, touch over force-float: force 0.63, torque 0.50; thesis ≤ 0.6 \
             and ≤ 0.3)"]
 fn fig_4_8_tactile_is_gentler_than_force_float() {
     let (mut forces, mut torques) = (Vec::new(), Vec::new());
@@ -124,14 +133,20 @@ fn fig_4_8_tactile_is_gentler_than_force_float() {
 
 #[test]
 fn fig_4_7_the_landing_above_the_target_shrinks_without_the_motors_inertia() {
-    let inertia_free = [(
-        "opening: 0.035,",
-        "opening: 0.035, gripper: Gripper(motor_inertia: 0.0),",
-    )];
+    // Both runs with the backlash centred: seeded, the inertia-free gripper on seed 3
+    // falls into a limit cycle with the base joint's lost motion in the two-finger
+    // balance and never reaches the squeeze.
+    let inertia_free = [
+        (
+            "opening: 0.035,",
+            "opening: 0.035, gripper: Gripper(motor_inertia: 0.0),",
+        ),
+        BACKLASH_CENTRED,
+    ];
     let (mut with, mut without) = (Vec::new(), Vec::new());
     for seed in SEEDS {
         let a = row(
-            &run_with(TOUCH, seed, &[]),
+            &run_with(TOUCH, seed, &[BACKLASH_CENTRED]),
             "final grasp force with tactile, array",
         );
         let b = row(
@@ -175,16 +190,24 @@ fn fig_4_8_the_disturbance_comes_from_the_rods_offset_and_yaw() {
     let centred = (task_line, centred_task.as_str());
     let aligned = ("yaw_deg: 185.0", "yaw_deg: 180.0");
     let seed = 1;
-    let (force, _) = disturbance(&run_with(TOUCH, seed, &[]), "tactile");
+    // Every run with the backlash centred: from a seeded start the true tool is off the
+    // encoders' pose by up to half of each dead zone, so a rod centred and aligned on
+    // the encoders is not on the true jaws (measured, seed 1: 1.45 N centred and
+    // aligned, 1.10 N centred, against 0.49 N shipped).
+    let centre = BACKLASH_CENTRED;
+    let (force, _) = disturbance(&run_with(TOUCH, seed, &[centre]), "tactile");
     // Exactly centred and aligned, the vision leaves the rod where the jaws close
     // symmetrically: equal forces, nothing on the mount.
-    let (f, t) = disturbance(&run_with(TOUCH, seed, &[centred, aligned]), "tactile");
+    let (f, t) = disturbance(
+        &run_with(TOUCH, seed, &[centred, aligned, centre]),
+        "tactile",
+    );
     assert!(f < 0.05 && t < 0.01, "centred and aligned: {f} N, {t} N·m");
     // Each alone pushes the rod: off-centre, the first finger arrives early; yawed, it
     // touches on the turned face first (measured, seed 1: 0.44 N and 0.41 N, against
     // 0.53 N with both).
     for (what, edit) in [("aligned", aligned), ("centred", centred)] {
-        let (f, _) = disturbance(&run_with(TOUCH, seed, &[edit]), "tactile");
+        let (f, _) = disturbance(&run_with(TOUCH, seed, &[edit, centre]), "tactile");
         assert!(
             (0.25..=force + 1e-9).contains(&f),
             "{what}: {f} N against {force} N"
