@@ -130,21 +130,26 @@ const START_ONLY: (&str, &str) = (
 /// Where each gear starts in its backlash is the run's seed's: at time 0 the true tool
 /// is turned about the fingertip axis off the encoders' pose by the base's and the
 /// wrist yaw joint's draws (uniform over ±0.15° and ±0.3°), differently on each seed,
-/// where a centred arm starts alike on every seed. The approach then takes that up: the
-/// tool's 15 mm travel turns both yaw joints and drives their links against the same
-/// flanks whatever the start, so before anything touches the handle the seeded tool is
-/// turned alike on every seed again. This is why seeding the start does not widen
-/// Fig 4.4's spread (see docs/thesis-bands.md, Discrepancies 22).
+/// where a centred arm starts alike on every seed. With the plate at 0° the approach
+/// touches nothing and turns the yaw joints too little to take their dead zones up, so
+/// the spread is still there when the tool stops in front of the handle; then the
+/// grasp's loads push the links against the same flanks whatever the start, and the
+/// final spread of the uncorrected grasp is a fraction of it. This is why seeding the
+/// start does not widen Fig 4.4's spread (docs/thesis-bands.md, Discrepancies 22). (At
+/// 10° the handle's free end overlaps finger 1 by about 2 mm at time 0, a 4.5 N push
+/// that takes the dead zones up at once.)
 #[test]
-fn fig_4_4_the_seeded_backlash_start_is_taken_up_by_the_approach() {
-    let sd_of = |edits: &[(&str, &str)]| mean_sd(&angles(10, "none", edits));
-    let (_, seeded_start) = sd_of(&[START_ONLY]);
-    let (_, centred_start) = sd_of(&[START_ONLY, CENTRED]);
-    let (seeded_mean, seeded_approach) = sd_of(&[APPROACH_ONLY]);
-    let (centred_mean, centred_approach) = sd_of(&[APPROACH_ONLY, CENTRED]);
+fn fig_4_4_the_seeded_backlash_start_survives_the_approach_and_the_grasp_takes_it_up() {
+    let sd_of = |edits: &[(&str, &str)]| mean_sd(&angles(0, "none", edits)).1;
+    let seeded_start = sd_of(&[START_ONLY]);
+    let centred_start = sd_of(&[START_ONLY, CENTRED]);
+    let seeded_approach = sd_of(&[APPROACH_ONLY]);
+    let centred_approach = sd_of(&[APPROACH_ONLY, CENTRED]);
+    let seeded_grasp = sd_of(&[]);
     eprintln!(
         "sd at the start {seeded_start:.4}° seeded, {centred_start:.4}° centred; after the \
-         approach {seeded_approach:.4}° seeded, {centred_approach:.4}° centred"
+         approach {seeded_approach:.4}° seeded, {centred_approach:.4}° centred; grasped \
+         {seeded_grasp:.4}° seeded"
     );
     // sd of the sum of the two uniform draws: √(0.3² + 0.6²)/√12 = 0.19°.
     assert!(
@@ -152,13 +157,14 @@ fn fig_4_4_the_seeded_backlash_start_is_taken_up_by_the_approach() {
         "seeded start: {seeded_start}"
     );
     assert!(centred_start < 1e-6, "centred start: {centred_start}");
+    // In front of the handle the centred arm's spread is much smaller than the seeded.
     assert!(
-        seeded_approach < 0.05 * seeded_start,
-        "after the approach {seeded_approach} against {seeded_start} at the start"
+        seeded_approach > 0.05 && centred_approach < 0.1 * seeded_approach,
+        "after the approach: {seeded_approach} seeded, {centred_approach} centred"
     );
     assert!(
-        (seeded_mean - centred_mean).abs() < 0.01 && centred_approach < 0.01,
-        "approach: {seeded_mean} seeded, {centred_mean} centred"
+        seeded_grasp < 0.5 * seeded_approach,
+        "grasped {seeded_grasp} against {seeded_approach} before touching"
     );
 }
 
