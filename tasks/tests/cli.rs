@@ -267,6 +267,39 @@ fn a_task_needing_what_the_zebra_zero_lacks_is_refused_at_its_line_and_column() 
     );
 }
 
+/// A Zebra-Zero start with the object inside a fingertip (the plate's handle turned
+/// 10° between jaws too close) is refused at the opening, exit code 2, before any run.
+#[test]
+fn a_zebra_zero_start_inside_the_object_is_refused_at_the_opening() {
+    let shipped = Path::new(env!("CARGO_MANIFEST_DIR")).join("library/zebra");
+    let dir = scratch("zebra-overlap");
+    std::fs::copy(
+        shipped.join("plate_none.task.ron"),
+        dir.join("plate_none.task.ron"),
+    )
+    .unwrap();
+    let text = std::fs::read_to_string(shipped.join("plate_10_none.scenario.ron"))
+        .unwrap()
+        .replace("opening: 0.040", "opening: 0.032");
+    let path = dir.join("plate.scenario.ron");
+    std::fs::write(&path, &text).unwrap();
+    for command in ["check", "run"] {
+        let out = deft(&[command, path.to_str().unwrap()]);
+        assert_eq!(out.code, 2, "{command}: {}", out.stderr);
+        assert!(
+            out.stderr
+                .contains("the object is 2.97 mm inside finger 1's skin: open the jaws wider"),
+            "{}",
+            out.stderr
+        );
+        assert!(
+            out.stderr.contains(&location_of(&path, &text, "0.032")),
+            "{}",
+            out.stderr
+        );
+    }
+}
+
 #[test]
 fn scenario_errors_name_the_scenario_file() {
     let dir = scratch("scenario");

@@ -135,9 +135,8 @@ const START_ONLY: (&str, &str) = (
 /// the spread is still there when the tool stops in front of the handle; then the
 /// grasp's loads push the links against the same flanks whatever the start, and the
 /// final spread of the uncorrected grasp is a fraction of it. This is why seeding the
-/// start does not widen Fig 4.4's spread (docs/thesis-bands.md, Discrepancies 22). (At
-/// 10° the handle's free end overlaps finger 1 by about 2 mm at time 0, a 4.5 N push
-/// that takes the dead zones up at once.)
+/// start widens the uncorrected grasp's spread so little (docs/thesis-bands.md,
+/// Discrepancies 22).
 #[test]
 fn fig_4_4_the_seeded_backlash_start_survives_the_approach_and_the_grasp_takes_it_up() {
     let sd_of = |edits: &[(&str, &str)]| mean_sd(&angles(0, "none", edits)).1;
@@ -166,6 +165,22 @@ fn fig_4_4_the_seeded_backlash_start_survives_the_approach_and_the_grasp_takes_i
         seeded_grasp < 0.5 * seeded_approach,
         "grasped {seeded_grasp} against {seeded_approach} before touching"
     );
+}
+
+/// Force-float's spread over trials is the arm's: with every link started centred in its
+/// backlash the floated grasp ends at the same angle on every seed (the wrist sensor's
+/// noise stays inside the float's dead band), and started where the seed puts it, it
+/// spreads (measured: sd 0.125° at 0°, 0.035° at 10°, against 0.000°).
+#[test]
+fn fig_4_4_force_floats_spread_is_the_arms_backlash_start() {
+    for deg in [0, 10] {
+        let seeded = mean_sd(&angles(deg, "float", &[])).1;
+        let centred = mean_sd(&angles(deg, "float", &[CENTRED])).1;
+        assert!(
+            seeded > 0.02 && centred < 0.2 * seeded,
+            "{deg}°: sd {seeded}° seeded, {centred}° centred"
+        );
+    }
 }
 
 /// The arm's backlash and friction in the result: with ideal drives the uncorrected

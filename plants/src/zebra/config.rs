@@ -33,6 +33,19 @@ pub enum ZebraConfigError {
     /// The cameras are impossible.
     #[error("the cameras (`cameras.{}`): {} {}", .0.field, .0.value, .0.requirement)]
     Cameras(CameraError),
+    /// At the start pose and opening the object is inside a fingertip's skin: the
+    /// plant starts at rest, and a pressed skin is not at rest (it would push at time
+    /// 0, before any command).
+    #[error(
+        "at the start pose and opening the object is {:.2} mm inside finger {finger}'s skin",
+        depth_m * 1e3
+    )]
+    StartOverlap {
+        /// The finger (0 on the tool's +y side).
+        finger: usize,
+        /// How deep, m (> 0).
+        depth_m: f64,
+    },
 }
 
 impl From<InvalidField> for ZebraConfigError {

@@ -11,7 +11,7 @@ use deft_framework::{Plant, SampleRate};
 
 use super::arm::{BacklashStart, N_JOINTS};
 use super::cameras::CamerasForm;
-use super::config::{ZebraZeroConfig, zebra_tactile_array};
+use super::config::{ZebraConfigError, ZebraZeroConfig, zebra_tactile_array};
 use super::plant::ZebraZeroPlant;
 use super::world::ZebraObjectForm;
 use super::world::form::{
@@ -379,9 +379,15 @@ impl PlantForm for ZebraZeroForm {
     ];
 
     fn build(&self) -> Result<Box<dyn Plant>, FormError> {
-        Ok(Box::new(
-            ZebraZeroPlant::new(self.config()?).map_err(impossible)?,
-        ))
+        match ZebraZeroPlant::new(self.config()?) {
+            Ok(plant) => Ok(Box::new(plant)),
+            Err(e @ ZebraConfigError::StartOverlap { .. }) => Err(FormError::new(format!(
+                "{e}: open the jaws wider or move the object"
+            ))
+            .at(&[Seg::Field("opening")])
+            .also_at(&[Seg::Field("object")], "the object")),
+            Err(e) => Err(impossible(e)),
+        }
     }
 
     fn default_plant() -> Result<Box<dyn Plant>, FormError> {

@@ -237,6 +237,11 @@ impl ZebraZeroPlant {
             config,
         };
         plant.reset(0);
+        let tips_in_base = plant.tips.map(|t| t.tip_in_base);
+        let overlap_m = plant.world.overlap_m(&tips_in_base);
+        if let Some((finger, &depth_m)) = overlap_m.iter().enumerate().find(|(_, d)| **d > 0.0) {
+            return Err(ZebraConfigError::StartOverlap { finger, depth_m });
+        }
         Ok(plant)
     }
 

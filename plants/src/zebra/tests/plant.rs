@@ -258,3 +258,35 @@ fn the_form_maps_onto_the_config_and_checks_the_start() {
             .contains("joint 5")
     );
 }
+
+/// The plate's handle at 10°, its centre 5 cm beyond the home tool, with the jaws
+/// `opening_m` open.
+fn plate_at_10_deg(opening_m: f64) -> ZebraZeroConfig {
+    use crate::zebra::world::{ObjectConfig, PlateConfig};
+    let mut config = ZebraZeroConfig {
+        start_opening_m: opening_m,
+        ..ZebraZeroConfig::default()
+    };
+    config.world.object = Some(ObjectConfig::Plate(PlateConfig {
+        handle_centre_in_base_m: Vector3::new(0.49, 0.0, 0.0475),
+        angle_rad: 190f64.to_radians(),
+        ..PlateConfig::default()
+    }));
+    config
+}
+
+#[test]
+fn a_start_with_the_object_inside_a_fingertip_is_refused() {
+    use crate::zebra::ZebraConfigError;
+    // 32 mm open, the turned handle's free end is inside finger 1's skin.
+    match ZebraZeroPlant::new(plate_at_10_deg(0.032)) {
+        Err(ZebraConfigError::StartOverlap { finger, depth_m }) => {
+            assert_eq!(finger, 1);
+            assert!((0.002..0.004).contains(&depth_m), "{depth_m}");
+        }
+        other => panic!("expected a start overlap, got {:?}", other.map(|_| ())),
+    }
+    // 40 mm open it is clear, and nothing touches at time 0.
+    let p = ZebraZeroPlant::new(plate_at_10_deg(0.040)).expect("a clear start");
+    assert_eq!(p.ground_truth().contact_force_n, [0.0; 2]);
+}

@@ -89,6 +89,18 @@ impl ZebraWorld {
         )
     }
 
+    /// How deep the object, where it is now, sits inside each fingertip's skin at
+    /// `tips_in_base`, m (0 where they do not touch): the plant's start must be clear.
+    pub fn overlap_m(&self, tips_in_base: &[Isometry3<f64>; N_FINGERS]) -> [f64; N_FINGERS] {
+        let Some(object) = &self.object else {
+            return [0.0; N_FINGERS];
+        };
+        tips_in_base.map(|tip| {
+            tip_contact(&tip, &self.tip, &object.shape, &object.body.pose)
+                .map_or(0.0, |c| c.depth_m)
+        })
+    }
+
     /// The object's pose, if there is one.
     pub fn object_pose(&self) -> Option<Isometry3<f64>> {
         self.object.as_ref().map(|o| o.body.pose)
