@@ -79,6 +79,11 @@ impl Along {
 #[derive(Debug)]
 struct Table {
     planes: [Vec<f64>; 3],
+    /// The same values by grid point, row-major (`gx · n_grid + gy`), the three kinds
+    /// side by side: the taxel-by-taxel path reads all three kinds of one grid point
+    /// and its axial neighbour, one or two cache lines, where the planes' block layout
+    /// (made for the whole-array pass) spreads them over six.
+    by_grid: Vec<[f64; 3]>,
 }
 
 /// The taxel response tables for one (pitch, depth, Poisson's ratio).
@@ -195,6 +200,8 @@ impl KernelTables {
             }
         }
 
+        point.fill_by_grid(m, blocks);
+        line.fill_by_grid(m, blocks);
         KernelTables {
             step_m: h,
             blocks,
@@ -274,9 +281,11 @@ impl KernelTables {
             let Some(gy) = along.grid_row(ky + j as i64 * m, n_grid) else {
                 continue;
             };
-            let index = Table::index(STEPS_PER_PITCH, self.blocks, gx as usize, gy as usize);
-            for (o, plane) in out.iter_mut().zip(&table.planes) {
-                *o += c * plane[index];
+            let Some(values) = table.by_grid.get((gx * n_grid + gy) as usize) else {
+                continue;
+            };
+            for (o, v) in out.iter_mut().zip(values) {
+                *o += c * v;
             }
         }
         out
@@ -290,7 +299,7 @@ impl KernelTables {
         // Far outside the table the exact corner no longer matters: keep the integer
         // conversion in range.
         let t = t.clamp(-1.0e6, 1.0e6);
-        let floor = t.floor();
+        let floor = floor_in_range(t);
         (floor as i64, t - floor)
     }
 
@@ -369,11 +378,40 @@ impl KernelTables {
     }
 }
 
+/// `t.floor()` for `|t| ≤ 10⁶` (or NaN), bit for bit, without the call into libm that
+/// `f64::floor` is on a target without SSE4.1's `roundsd`: the taxel-by-taxel path
+/// takes two floors per taxel per load point, and the call was an eighth of its time.
+/// In that range the truncation to `i64` is exact, and stepping down by one where it
+/// rounded up (negative non-integers) is the floor; an integer (`-0.0` too) is its own.
+#[inline]
+fn floor_in_range(t: f64) -> f64 {
+    let truncated = t as i64 as f64;
+    if truncated == t {
+        t
+    } else if truncated > t {
+        truncated - 1.0
+    } else {
+        truncated
+    }
+}
+
 impl Table {
     fn zeros(n_grid: usize) -> Table {
         Table {
             planes: std::array::from_fn(|_| vec![0.0; n_grid * n_grid]),
+            by_grid: Vec::new(),
         }
+    }
+
+    /// Copies the planes into [`Table::by_grid`] (once, when the tables are built).
+    fn fill_by_grid(&mut self, m: usize, q: usize) {
+        let n_grid = m * q;
+        self.by_grid = (0..n_grid * n_grid)
+            .map(|k| {
+                let index = Table::index(m, q, k / n_grid, k % n_grid);
+                [0, 1, 2].map(|kind| self.planes[kind][index])
+            })
+            .collect();
     }
 
     #[inline]
@@ -460,6 +498,17 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn the_inline_floor_is_the_floor_bit_for_bit() {
+        let mut values = vec![0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 1.0e6, -1.0e6, 999_999.999];
+        values.extend((0..2000).map(|k| (k as f64 - 1000.0) * 0.371_3 + 1.0e-9));
+        values.extend([f64::EPSILON, -f64::EPSILON, -1.0 + f64::EPSILON / 2.0]);
+        for t in values {
+            assert_eq!(floor_in_range(t).to_bits(), t.floor().to_bits(), "{t}");
+        }
+        assert!(floor_in_range(f64::NAN) as i64 == f64::NAN.floor() as i64);
     }
 
     #[test]

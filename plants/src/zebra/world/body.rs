@@ -172,7 +172,7 @@ impl Body {
             b += anchor_f * dt_s;
             held = Some((j, g, f0, gr, tau0, support, support_torque, point));
         }
-        let v = a.lu().solve(&b).unwrap_or(v0);
+        let v = solve_6x6(&a, &b).unwrap_or(v0);
         let v = if v.iter().all(|c| c.is_finite()) {
             v
         } else {
@@ -194,5 +194,119 @@ impl Body {
                 point_in_base_m: point,
             },
         )
+    }
+}
+
+/// `a.lu().solve(b)` as nalgebra 0.35 computes it, operation for operation (so the
+/// same bits, NaN and singular cases included), on fixed arrays: the generic LU was a
+/// tenth of a hand-off's run time, its views, permutation sequence and bounds checks
+/// more than the arithmetic. Partial pivoting on the first largest |pivot|; a zero
+/// pivot column is skipped; `None` if a pivot of the upper factor is zero.
+fn solve_6x6(a: &Matrix6<f64>, b: &Vector6<f64>) -> Option<Vector6<f64>> {
+    const N: usize = 6;
+    let mut lu = [[0.0; N]; N];
+    for (r, row) in lu.iter_mut().enumerate() {
+        for (c, value) in row.iter_mut().enumerate() {
+            *value = a[(r, c)];
+        }
+    }
+    let mut swaps = [(0, 0); N];
+    let mut n_swaps = 0;
+    for i in 0..N {
+        let mut piv = i;
+        let mut the_max = lu[i][i].abs();
+        for (r, row) in lu.iter().enumerate().skip(i + 1) {
+            let value = row[i].abs();
+            if value > the_max {
+                the_max = value;
+                piv = r;
+            }
+        }
+        let diag = lu[piv][i];
+        if diag == 0.0 {
+            continue;
+        }
+        if piv != i {
+            swaps[n_swaps] = (i, piv);
+            n_swaps += 1;
+            lu.swap(i, piv);
+        }
+        let inv_diag = 1.0 / diag;
+        for row in lu.iter_mut().skip(i + 1) {
+            row[i] *= inv_diag;
+        }
+        for c in i + 1..N {
+            let pivot = lu[i][c];
+            for r in i + 1..N {
+                lu[r][c] = -pivot * lu[r][i] + lu[r][c];
+            }
+        }
+    }
+    let mut x = [b[0], b[1], b[2], b[3], b[4], b[5]];
+    for &(i, j) in &swaps[..n_swaps] {
+        x.swap(i, j);
+    }
+    // Unit lower factor (nalgebra divides by the unit diagonal: exact).
+    for i in 0..N - 1 {
+        let coeff = x[i] / 1.0;
+        for r in i + 1..N {
+            x[r] = -coeff * lu[r][i] + x[r];
+        }
+    }
+    for i in (0..N).rev() {
+        let diag = lu[i][i];
+        if diag == 0.0 {
+            return None;
+        }
+        let coeff = x[i] / diag;
+        x[i] = coeff;
+        for r in 0..i {
+            x[r] = -coeff * lu[r][i] + x[r];
+        }
+    }
+    Some(Vector6::from(x))
+}
+
+#[cfg(test)]
+mod solve_tests {
+    use super::*;
+
+    /// The fixed-array solve gives nalgebra's LU solve bit for bit, on well and badly
+    /// conditioned, pivoting, singular and non-finite systems.
+    #[test]
+    fn the_6x6_solve_is_nalgebras_bit_for_bit() {
+        let mut state = 0x1234_5678_9abc_def0_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let mut cases = Vec::new();
+        for k in 0..400 {
+            let mut a = Matrix6::from_fn(|_, _| next());
+            let b = Vector6::from_fn(|_, _| next() * 10.0);
+            match k % 5 {
+                0 => a += Matrix6::identity() * 1e4,
+                1 => a.set_row(3, &(a.row(1) * 2.0)),
+                2 => a.set_column(2, &Vector6::zeros()),
+                3 => a[(k % 6, (k / 6) % 6)] = f64::NAN,
+                _ => {}
+            }
+            cases.push((a, b));
+        }
+        for (a, b) in cases {
+            let expected = a.lu().solve(&b);
+            let got = solve_6x6(&a, &b);
+            match (expected, got) {
+                (None, None) => {}
+                (Some(e), Some(g)) => {
+                    for (e, g) in e.iter().zip(g.iter()) {
+                        assert_eq!(e.to_bits(), g.to_bits(), "{a} {b}");
+                    }
+                }
+                (e, g) => panic!("{e:?} vs {g:?} for {a}"),
+            }
+        }
     }
 }
