@@ -149,17 +149,7 @@ impl TactileArray {
                    normal: &mut TaxelMap,
                    shear: &mut TaxelMap| match offsets {
             None => tables.add(along, x, y, f, normal, shear),
-            Some(o) => {
-                for i in 0..ROWS {
-                    for j in 0..COLS {
-                        let x_rel = x - o.arc_m[i][j];
-                        let y_rel = y - o.axial_m[i][j];
-                        let r = tables.taxel(along, x_rel, y_rel, i, j);
-                        normal[i][j] += f[0] * r[0];
-                        shear[i][j] += f[1] * r[1] + f[2] * r[2];
-                    }
-                }
-            }
+            Some(o) => tables.add_shifted(along, x, y, f, &o.arc_m, &o.axial_m, normal, shear),
         };
         match (c.shape, self.patch(c)) {
             (

@@ -257,7 +257,8 @@ impl KernelTables {
     /// the taxel's nominal grid point (a taxel off its grid point sees the load shifted
     /// the other way): `[normal, shear along arc, shear along axis]` per unit force
     /// (per unit force per metre for [`Along::Cumulative`]).
-    #[inline]
+    /// (The reference [`Self::add_shifted`] is tested against.)
+    #[cfg(test)]
     pub(crate) fn taxel(&self, along: Along, x_m: f64, y_m: f64, i: usize, j: usize) -> [f64; 3] {
         let table = match along {
             Along::Point => &self.point,
@@ -289,6 +290,78 @@ impl KernelTables {
             }
         }
         out
+    }
+
+    /// Adds to every taxel `(i, j)` its response to a load point at `(x_m, y_m)`, the
+    /// taxel's centre `arc_m[i][j]`, `axial_m[i][j]` off its grid point, carrying `w`
+    /// (as [`Self::add`]): bit for bit what [`Self::taxel`] at the shifted point gives,
+    /// `normal += w₀·r₀`, `shear += w₁·r₁ + w₂·r₂`. A row's grid corners are found
+    /// first, in a loop without branches the compiler runs two taxels at a time, then
+    /// looked up: the taxel-by-taxel path was a quarter of a hand-off's run time.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn add_shifted(
+        &self,
+        along: Along,
+        x_m: f64,
+        y_m: f64,
+        w: [f64; 3],
+        arc_m: &TaxelMap,
+        axial_m: &TaxelMap,
+        normal: &mut TaxelMap,
+        shear: &mut TaxelMap,
+    ) {
+        let table = match along {
+            Along::Point => &self.point,
+            Along::Cumulative => &self.line,
+        };
+        let m = STEPS_PER_PITCH as i64;
+        let n_grid = (self.blocks * STEPS_PER_PITCH) as i64;
+        for i in 0..ROWS {
+            let mut tx = [0.0; COLS];
+            let mut ty = [0.0; COLS];
+            let shifts = arc_m[i].iter().zip(&axial_m[i]);
+            for ((t_x, t_y), (arc, axial)) in tx.iter_mut().zip(ty.iter_mut()).zip(shifts) {
+                *t_x = self.corner_steps(x_m - arc);
+                *t_y = self.corner_steps(y_m - axial);
+            }
+            let fl_x = tx.map(floor_in_range);
+            let fl_y = ty.map(floor_in_range);
+            for j in 0..COLS {
+                let (cx, fx) = (fl_x[j] as i64, tx[j] - fl_x[j]);
+                let (cy, fy) = (fl_y[j] as i64, ty[j] - fl_y[j]);
+                let mut out = [0.0; 3];
+                for (kx, ky, c) in [
+                    (cx, cy, (1.0 - fx) * (1.0 - fy)),
+                    (cx + 1, cy, fx * (1.0 - fy)),
+                    (cx, cy + 1, (1.0 - fx) * fy),
+                    (cx + 1, cy + 1, fx * fy),
+                ] {
+                    let gx = kx + i as i64 * m;
+                    if c == 0.0 || !(0..n_grid).contains(&gx) {
+                        continue;
+                    }
+                    let Some(gy) = along.grid_row(ky + j as i64 * m, n_grid) else {
+                        continue;
+                    };
+                    let Some(values) = table.by_grid.get((gx * n_grid + gy) as usize) else {
+                        continue;
+                    };
+                    for (o, v) in out.iter_mut().zip(values) {
+                        *o += c * v;
+                    }
+                }
+                normal[i][j] += w[0] * out[0];
+                shear[i][j] += w[1] * out[1] + w[2] * out[2];
+            }
+        }
+    }
+
+    /// The clamped grid position of taxel 0's offset from a load at `pos_m`, steps: the
+    /// first half of [`Self::corner`].
+    #[inline]
+    fn corner_steps(&self, pos_m: f64) -> f64 {
+        let t = self.origin_steps - pos_m / self.step_m;
+        t.clamp(-1.0e6, 1.0e6)
     }
 
     /// Lower grid corner of taxel 0's offset from a load at `pos_m`, and the weight of
@@ -385,7 +458,8 @@ impl KernelTables {
 /// rounded up (negative non-integers) is the floor; an integer (`-0.0` too) is its own.
 #[inline]
 fn floor_in_range(t: f64) -> f64 {
-    let truncated = t as i64 as f64;
+    // i32 holds ±10⁶, and SSE2 converts two f64 to i32 at once.
+    let truncated = t as i32 as f64;
     if truncated == t {
         t
     } else if truncated > t {
@@ -509,6 +583,45 @@ mod tests {
             assert_eq!(floor_in_range(t).to_bits(), t.floor().to_bits(), "{t}");
         }
         assert!(floor_in_range(f64::NAN) as i64 == f64::NAN.floor() as i64);
+    }
+
+    /// The row-at-a-time shifted path adds what taxel-by-taxel look-ups add, bit for bit,
+    /// for points on, near and beyond the table's edge, both kinds of table.
+    #[test]
+    fn shifted_rows_match_taxel_look_ups_bit_for_bit() {
+        let tables = KernelTables::shared(2.54e-3, 2.4e-3, 0.12);
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for k in 0..300 {
+            let arc: TaxelMap = std::array::from_fn(|_| std::array::from_fn(|_| next() * 4e-4));
+            let axial: TaxelMap = std::array::from_fn(|_| std::array::from_fn(|_| next() * 4e-4));
+            let reach = if k % 3 == 0 { 0.06 } else { 0.02 };
+            let (x, y) = (next() * reach, next() * reach);
+            let w = [next(), next(), next()];
+            for along in [Along::Point, Along::Cumulative] {
+                let (mut n1, mut s1) = (zero(), zero());
+                tables.add_shifted(along, x, y, w, &arc, &axial, &mut n1, &mut s1);
+                let (mut n2, mut s2) = (zero(), zero());
+                for i in 0..ROWS {
+                    for j in 0..COLS {
+                        let r = tables.taxel(along, x - arc[i][j], y - axial[i][j], i, j);
+                        n2[i][j] += w[0] * r[0];
+                        s2[i][j] += w[1] * r[1] + w[2] * r[2];
+                    }
+                }
+                for (a, b) in n1.iter().flatten().zip(n2.iter().flatten()) {
+                    assert_eq!(a.to_bits(), b.to_bits());
+                }
+                for (a, b) in s1.iter().flatten().zip(s2.iter().flatten()) {
+                    assert_eq!(a.to_bits(), b.to_bits());
+                }
+            }
+        }
     }
 
     #[test]

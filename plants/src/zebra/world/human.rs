@@ -105,14 +105,18 @@ impl Human {
     /// The hand's pose (its frame at the hold point, the object's axes as presented,
     /// moved along the path) at `time_s`, and its offset.
     pub fn hand_pose(&self, time_s: f64) -> (Isometry3<f64>, HandOffset) {
+        let o = self.offset(time_s);
+        (self.pose_at(&o), o)
+    }
+
+    /// The hand's pose (as [`Self::hand_pose`]) at offset `o` along its path.
+    pub fn pose_at(&self, o: &HandOffset) -> Isometry3<f64> {
         let c = &self.config;
         let presented = c.presented_pose_in_base * Translation3::from(c.hold_point_in_object_m);
-        let o = self.offset(time_s);
-        let pose = Isometry3::from_parts(
+        Isometry3::from_parts(
             Translation3::from(presented.translation.vector + o.offset_m),
             UnitQuaternion::from_scaled_axis(o.rotation_rad) * presented.rotation,
-        );
-        (pose, o)
+        )
     }
 
     fn random_offset(&self, r: &RandomPath, time_s: f64) -> HandOffset {
@@ -164,6 +168,21 @@ impl Human {
         }
         if self.dwell_s > 0.0 && self.dwell_s >= self.config.release_dwell_s - 1e-12 {
             self.release_elapsed_s = Some(0.0);
+        }
+    }
+}
+
+impl HandOffset {
+    /// The offset a fraction `s` of the way from `self` to `to`, every component (and
+    /// rate) interpolated linearly: `s = 0` gives `self`, `s = 1` gives `to` exactly.
+    pub fn lerp(&self, to: &HandOffset, s: f64) -> HandOffset {
+        HandOffset {
+            offset_m: self.offset_m.lerp(&to.offset_m, s),
+            rotation_rad: self.rotation_rad.lerp(&to.rotation_rad, s),
+            velocity_m_s: self.velocity_m_s.lerp(&to.velocity_m_s, s),
+            angular_velocity_rad_s: self
+                .angular_velocity_rad_s
+                .lerp(&to.angular_velocity_rad_s, s),
         }
     }
 }

@@ -8,6 +8,7 @@ use super::body::{Anchor, AnchorWrench};
 use super::check::WorldError;
 use super::config::WorldConfig;
 use super::contact::{ContactState, RelativeMotion};
+use super::human::HandOffset;
 use super::objects::{Holder, Object};
 use super::shape::{TipGeometry, tip_contact};
 use crate::zebra::interface::{
@@ -40,6 +41,9 @@ pub struct ZebraWorld {
     contacts: [ContactState; N_FINGERS],
     report: Report,
     time_s: f64,
+    /// The human hand's offset along its path at the end of the last step and that
+    /// time, s: the next step's start, so the path is evaluated once per step.
+    hand_at_end: Option<(f64, HandOffset)>,
 }
 
 impl ZebraWorld {
@@ -57,6 +61,7 @@ impl ZebraWorld {
             contacts: [ContactState::default(); N_FINGERS],
             report: Report::default(),
             time_s: 0.0,
+            hand_at_end: None,
         };
         world.reset(0);
         Ok(world)
@@ -77,6 +82,7 @@ impl ZebraWorld {
         self.report = Report::default();
         self.report.mount_wrench = self.instrumented().then(Wrench::default);
         self.time_s = 0.0;
+        self.hand_at_end = None;
     }
 
     fn instrumented(&self) -> bool {
@@ -136,9 +142,29 @@ impl ZebraWorld {
         let mut sums = Report::default();
         let mut mount_force = Vector3::zeros();
         let mut mount_torque = Vector3::zeros();
+        // The human hand's path (a smooth random path of a few tenths of a hertz, or
+        // smoothstepped waypoints seconds apart) at the step's start and end; each
+        // sub-step's grip target is interpolated linearly between them. Across a 0.5 ms
+        // step the interpolation's error is about (ω·dt)²/8 of the path's amplitude:
+        // 10⁻⁷ of a few millimetres, nanometres, far below the grip spring's stretch.
+        // Evaluating the path at every sub-step's end was an eighth of a hand-off's run
+        // time (18 sin/cos each).
+        let hand_path = match &object.holder {
+            Holder::Hand(human) if human.grip() > 0.0 => {
+                let start = match self.hand_at_end {
+                    // The same instant (up to the rounding of `time_ns` to seconds).
+                    Some((time_s, offset)) if (time_s - t0_s).abs() < 1e-12 => offset,
+                    _ => human.offset(t0_s),
+                };
+                let end_time_s = t0_s + dt_s;
+                let end = human.offset(end_time_s);
+                self.hand_at_end = Some((end_time_s, end));
+                Some((start, end))
+            }
+            _ => None,
+        };
         for k in 0..n {
             let tau = k as f64 * h;
-            let time_s = t0_s + tau;
             let com = object.body.com_in_base();
             let origin = object.body.pose.translation.vector;
             let mut force_on_object = Vector3::zeros();
@@ -206,7 +232,6 @@ impl ZebraWorld {
                 }
             }
             sums.force_on_object_n += force_on_object;
-            let end_s = time_s + h;
             match &mut object.holder {
                 Holder::Fixed => {
                     sums.environment_force_n += -force_on_object - weight;
@@ -228,7 +253,13 @@ impl ZebraWorld {
                 }
                 Holder::Hand(human) => {
                     let grip = human.grip();
-                    let anchor = (grip > 0.0).then(|| hand_anchor(human, end_s, grip));
+                    let anchor = match hand_path {
+                        Some((start, end)) if grip > 0.0 => {
+                            let offset = start.lerp(&end, (k + 1) as f64 / n as f64);
+                            Some(hand_anchor(human, &offset, grip))
+                        }
+                        _ => None,
+                    };
                     object.body.step(
                         &force_on_object,
                         &torque_about_com,
@@ -341,10 +372,11 @@ fn mount_reading(
     (force, torque)
 }
 
-/// The human's grip at `time_s`, scaled by how firmly it still holds.
-fn hand_anchor(human: &super::human::Human, time_s: f64, grip: f64) -> Anchor {
+/// The human's grip with the hand at `offset` along its path, scaled by how firmly it
+/// still holds.
+fn hand_anchor(human: &super::human::Human, offset: &HandOffset, grip: f64) -> Anchor {
     let c = human.config();
-    let (hand, offset) = human.hand_pose(time_s);
+    let hand = human.pose_at(offset);
     let target = hand * Translation3::from(-c.hold_point_in_object_m);
     Anchor {
         point_in_object_m: c.hold_point_in_object_m,
