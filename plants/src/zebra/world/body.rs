@@ -201,7 +201,10 @@ impl Body {
 /// same bits, NaN and singular cases included), on fixed arrays: the generic LU was a
 /// tenth of a hand-off's run time, its views, permutation sequence and bounds checks
 /// more than the arithmetic. Partial pivoting on the first largest |pivot|; a zero
-/// pivot column is skipped; `None` if a pivot of the upper factor is zero.
+/// pivot column is skipped; `None` if a pivot of the upper factor is zero. The updates
+/// are written as nalgebra's `axpy` writes them (`−a·x + y`) and indexed as its columns
+/// are, so the correspondence can be read line by line.
+#[allow(clippy::assign_op_pattern, clippy::needless_range_loop)]
 fn solve_6x6(a: &Matrix6<f64>, b: &Vector6<f64>) -> Option<Vector6<f64>> {
     const N: usize = 6;
     let mut lu = [[0.0; N]; N];
