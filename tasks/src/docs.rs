@@ -208,6 +208,7 @@ pub fn metrics() -> Vec<ItemDoc> {
              (Fig 4.4): the turn about the tool's x axis (the fingertips' axis) from the \
              object's face normal (its y) to the jaw axis, folded into ±90°.",
         ),
+        AngleAtPhaseSpec::DOC,
         AngleCalibrationSpec::DOC,
         ItemDoc::positional(
             "Ratio",

@@ -10,14 +10,14 @@
 
 use deft_framework::{EventKind, Metrics, Trace, TraceRow};
 
-use super::angle::tool_to_object_angle_deg;
+use super::angle::{tool_to_faces_angle_deg, tool_to_object_angle_deg};
 use super::calibration::CalibrationMeter;
 use super::localization::{ErrorMeter, Window};
 use super::signals::{self, SignalMeter, Windows};
 use super::slip::SlipMeter;
 use super::stiffness::{LoopQuantity, ProbeRecorder};
 use super::window::{PhaseWindow, in_phase};
-use crate::spec::{MetricSpec, SignalWindowSpec};
+use crate::spec::{AngleAtPhaseSpec, MetricSpec, SignalWindowSpec};
 
 /// One metric being measured.
 #[derive(Clone, Debug)]
@@ -70,6 +70,13 @@ pub enum MetricMeter {
         phase: String,
         /// The yaw, once the phase was entered (NaN without an object pose).
         yaw_deg: Option<f64>,
+    },
+    /// The tool-to-object angle on the first row of a phase, degrees.
+    AngleAtPhase {
+        /// The phase and the object's face normal.
+        spec: AngleAtPhaseSpec,
+        /// The angle, once the phase was entered.
+        angle_deg: Option<f64>,
     },
     /// The orientation calibration's least-squares fit (§4.3.2).
     Calibration(Box<CalibrationMeter>),
@@ -177,6 +184,10 @@ impl MetricMeter {
                 value: |r| tool_to_object_angle_deg(&r.truth),
                 last: f64::NAN,
             },
+            MetricSpec::ToolToObjectAngleAtPhase(spec) => MetricMeter::AngleAtPhase {
+                spec: spec.clone(),
+                angle_deg: None,
+            },
             MetricSpec::AngleCalibration(spec) => {
                 MetricMeter::Calibration(Box::new(CalibrationMeter::new(spec)))
             }
@@ -219,6 +230,14 @@ impl MetricMeter {
                 }
             }
             MetricMeter::Last { value, last } => *last = value(r),
+            MetricMeter::AngleAtPhase { spec, angle_deg } => {
+                if angle_deg.is_none()
+                    && in_phase(&trace.phase_names, r, &spec.phase)
+                    && r.truth.contact_force_n.iter().all(|f| *f >= spec.min_force)
+                {
+                    *angle_deg = Some(tool_to_faces_angle_deg(&r.truth, spec.face_normal));
+                }
+            }
             MetricMeter::Calibration(meter) => meter.record(&trace.phase_names, r),
             MetricMeter::YawAtPhase { phase, yaw_deg } => {
                 if yaw_deg.is_none() && in_phase(&trace.phase_names, r, phase) {
@@ -261,6 +280,7 @@ impl MetricMeter {
             } => readings.probe_loop(*quantity, *after_s),
             MetricMeter::PeakInWindow { peak, .. } => *peak,
             MetricMeter::Last { last, .. } => *last,
+            MetricMeter::AngleAtPhase { angle_deg, .. } => angle_deg.unwrap_or(f64::NAN),
             MetricMeter::Calibration(meter) => meter.residual_sd_deg(),
             MetricMeter::YawAtPhase { yaw_deg, .. } => yaw_deg.unwrap_or(f64::NAN),
             MetricMeter::Ratio(a, b) => a.value(metrics) / b.value(metrics),
@@ -299,4 +319,98 @@ fn sensed_grasp_force_n(r: &TraceRow) -> f64 {
 /// |Yaw| of an object pose about base z, degrees.
 fn abs_yaw_deg(pose: nalgebra::Isometry3<f64>) -> f64 {
     pose.rotation.euler_angles().2.to_degrees().abs()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::measure::angle::FaceNormal;
+    use deft_framework::{AxisVector, EventSet, GroundTruth, ModeKind, Percepts, Status};
+    use nalgebra::{Isometry3, UnitQuaternion, Vector3};
+
+    /// A row in phase `phase` with the object turned `object_deg` about the tool's x
+    /// (the tool at identity).
+    fn row(time_ms: u64, phase: Option<u16>, object_deg: f64) -> TraceRow {
+        let turn = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), object_deg.to_radians());
+        TraceRow {
+            time_ns: time_ms * 1_000_000,
+            phase,
+            events: EventSet::default(),
+            writes: Default::default(),
+            status: Status::Running,
+            command: AxisVector::zeros(),
+            mode: ModeKind::Velocity,
+            percepts: Percepts::default(),
+            truth: GroundTruth {
+                tool_pose_in_base: Some(Isometry3::identity()),
+                object_pose_in_base: Some(Isometry3::from_parts(Vector3::x().into(), turn)),
+                ..GroundTruth::default()
+            },
+        }
+    }
+
+    #[test]
+    fn the_angle_at_a_phase_is_the_tool_to_object_angle_on_its_first_row() {
+        let names = vec!["load".to_owned(), "hold".to_owned(), "lift".to_owned()];
+        let trace = Trace::with_capacity(names, 0);
+        let at = |phase: &str| {
+            MetricSpec::ToolToObjectAngleAtPhase(AngleAtPhaseSpec {
+                phase: phase.into(),
+                face_normal: FaceNormal::Y,
+                min_force: 0.0,
+            })
+        };
+        let spec = at("hold");
+        let mut meter = MetricMeter::new(&spec, 0);
+        let metrics = Metrics::default();
+        // Before the phase: nothing yet.
+        meter.record(&trace, &row(0, Some(0), 8.0));
+        assert!(meter.value(&metrics).is_nan());
+        // Its first row counts (the object turned +6° about the tool's x leaves the
+        // gripper at −6° to it); later rows, in the phase or after, do not.
+        meter.record(&trace, &row(10, Some(1), 6.0));
+        meter.record(&trace, &row(20, Some(1), 1.0));
+        meter.record(&trace, &row(30, Some(2), 0.0));
+        meter.record(&trace, &row(40, Some(1), 3.0));
+        meter.finish();
+        assert!((meter.value(&metrics) + 6.0).abs() < 1e-9);
+        // A phase never entered gives NaN, as does a first row without an object pose.
+        let never = MetricMeter::new(&at("x"), 0);
+        assert!(never.value(&metrics).is_nan());
+        let mut blind = MetricMeter::new(&spec, 0);
+        let mut r = row(10, Some(1), 6.0);
+        r.truth.object_pose_in_base = None;
+        blind.record(&trace, &r);
+        blind.record(&trace, &row(20, Some(1), 6.0));
+        assert!(blind.value(&metrics).is_nan());
+        // With a least force, the first row of the phase on which both tips press it.
+        let mut held = MetricMeter::new(
+            &MetricSpec::ToolToObjectAngleAtPhase(AngleAtPhaseSpec {
+                phase: "hold".into(),
+                face_normal: FaceNormal::Y,
+                min_force: 1.0,
+            }),
+            0,
+        );
+        for (t, f0, deg) in [(10, 1.5, 5.0), (20, 1.0, 2.0), (30, 2.0, 1.0)] {
+            let mut r = row(t, Some(1), deg);
+            r.truth.contact_force_n = [f0, 1.2];
+            held.record(&trace, &r);
+        }
+        assert!((held.value(&metrics) + 5.0).abs() < 1e-9);
+        let mut light = held.clone();
+        light = match light {
+            MetricMeter::AngleAtPhase { spec, .. } => MetricMeter::AngleAtPhase {
+                spec,
+                angle_deg: None,
+            },
+            other => other,
+        };
+        for (t, f0, deg) in [(10, 0.5, 5.0), (20, 1.0, 2.0)] {
+            let mut r = row(t, Some(1), deg);
+            r.truth.contact_force_n = [f0, 1.2];
+            light.record(&trace, &r);
+        }
+        assert!((light.value(&metrics) + 2.0).abs() < 1e-9);
+    }
 }

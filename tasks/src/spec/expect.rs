@@ -5,6 +5,7 @@ use deft_framework::form::{FormError, NonNegative, Positive};
 use serde::{Deserialize, Deserializer};
 
 use super::EventKindName;
+use crate::measure::angle::FaceNormal;
 use crate::measure::localization::{Method, Statistic};
 use crate::measure::signals::Channel;
 use crate::measure::stiffness::LoopQuantity;
@@ -130,6 +131,8 @@ pub enum MetricSpec {
     /// the tool's jaw axis y, folded into ±90° (a face and its opposite are one grasp);
     /// from the true tool pose, NaN on a plant without one.
     FinalToolToObjectAngle,
+    /// See [`AngleAtPhaseSpec`].
+    ToolToObjectAngleAtPhase(AngleAtPhaseSpec),
     /// See [`AngleCalibrationSpec`].
     AngleCalibration(AngleCalibrationSpec),
     /// One metric over another: `Ratio(SignalToNoise(...), SignalToNoise(...))`.
@@ -178,6 +181,33 @@ impl AngleCalibrationSpec {
             from_phase: self.from_phase.clone(),
             until_phase: self.until_phase.clone(),
         }
+    }
+}
+
+deft_framework::form! {
+    /// The gripper's orientation with respect to the object on the first row of the
+    /// phase `phase`, degrees, as `FinalToolToObjectAngle` (the turn about the tool's x,
+    /// the fingertips' axis, from the object's face normal to the jaw axis, folded into
+    /// ±90°), with the face normal named, on the phase's first row on which both
+    /// fingertips press at least `min_force`; NaN if there is none:
+    /// `ToolToObjectAngleAtPhase(phase: "load", face_normal: Z, min_force: 1.0)`. The angle as grasped,
+    /// while the object's holder may still hold it (Fig 4.10): once the gripper alone
+    /// holds a flat object its squeeze turns the object onto the jaws, and the final
+    /// angle no longer shows how the grasp was made (§4.2.2: "the orientation of the
+    /// object with respect to the gripper cannot be corrected after the object has
+    /// been grasped").
+    AngleAtPhaseSpec as "ToolToObjectAngleAtPhase" {
+        /// The phase whose first row is measured.
+        #[check(non_empty)]
+        phase: String,
+        /// The object's axis normal to the faces grasped: `Y` (the plate's handle, the
+        /// rod) or `Z` (the floppy disk).
+        face_normal: FaceNormal = FaceNormal::Y,
+        /// The least true normal force both fingertips must press with for a row to
+        /// count, N (0: the phase's first row): with the experimenter's let-go force,
+        /// the first row on which the robot holds the object as the hand requires.
+        #[check(non_negative)]
+        min_force: f64 = 0.0,
     }
 }
 

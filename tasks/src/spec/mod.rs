@@ -12,9 +12,9 @@ mod task;
 
 pub use crate::registry::{EventKindName, EventSpec, NodeSpec, PlantChoice};
 pub use expect::{
-    AngleCalibrationSpec, BandSpec, Expectation, FinalGraspForceSpec, LocalizationSpec,
-    MetricBandSpec, MetricSpec, PeakAfterSpec, ProbeLoopSpec, RestWindowSpec, SaturationSpec,
-    SignalWindowSpec, SlipLeadSpec, StripPeakSpec, ThesisRowSpec,
+    AngleAtPhaseSpec, AngleCalibrationSpec, BandSpec, Expectation, FinalGraspForceSpec,
+    LocalizationSpec, MetricBandSpec, MetricSpec, PeakAfterSpec, ProbeLoopSpec, RestWindowSpec,
+    SaturationSpec, SignalWindowSpec, SlipLeadSpec, StripPeakSpec, ThesisRowSpec,
 };
 pub use fault_class::FaultClass;
 pub use node_test::{
