@@ -369,6 +369,20 @@ fn takeover_angle(report: &RunReport) -> (f64, bool) {
     (row.measured, row.pass)
 }
 
+/// |Yaw| of the disk about the base's vertical (the fingertip axis) when the lift
+/// begins, degrees: where the grasp left the disk the hand had turned 8° about it.
+fn disk_yaw_at_lift_deg(report: &RunReport) -> f64 {
+    let lift = entered(report, "lift").expect("lift entered");
+    let row = report
+        .trace
+        .rows()
+        .iter()
+        .find(|r| seconds(r) >= lift)
+        .unwrap();
+    let pose = row.truth.object_pose_in_base.unwrap();
+    pose.rotation.euler_angles().2.to_degrees().abs()
+}
+
 #[test]
 fn fig_4_10_without_touch_the_disk_is_taken_over_turned_against_the_jaws() {
     // The hand turns the disk 8° about the fingertip axis (out of the camera plane) as
@@ -380,10 +394,39 @@ fn fig_4_10_without_touch_the_disk_is_taken_over_turned_against_the_jaws() {
     for seed in 1..=5 {
         let touch = run_with(FLOPPY, seed, &[]);
         let blind = run_with_task(FLOPPY, seed, BLIND);
+        let no_angle = run_with_task(FLOPPY, seed, &[NO_ANGLE]);
         let ((a, a_pass), (b, b_pass)) = (takeover_angle(&touch), takeover_angle(&blind));
+        let (ya, yb, yn) = (
+            disk_yaw_at_lift_deg(&touch),
+            disk_yaw_at_lift_deg(&blind),
+            disk_yaw_at_lift_deg(&no_angle),
+        );
         println!(
-            "seed {seed}: angle as taken over {a:.2}° with touch ({:?}), {b:.2}° blind ({:?})",
-            touch.outcome, blind.outcome
+            "seed {seed}: angle as taken over {a:.2}° with touch ({:?}), {b:.2}° blind ({:?}), {:.2}° without eq 4.6; disk yaw at the lift {ya:.2}° / {yb:.2}° / {yn:.2}°",
+            touch.outcome,
+            blind.outcome,
+            takeover_angle(&no_angle).0
+        );
+        // The robot adapts to the hand, not the hand to the robot (§4.3.2): with touch
+        // the gripper turned to the disk and the disk is lifted about as the hand had
+        // turned it (5.9-6.6° measured); without touch's orientation control (blind, or
+        // without eq 4.6) the squeeze turned the disk back onto the jaws once the hand
+        // had let go (0.1-1.3° left). Without eq 4.6 the angle row itself passes: the
+        // freed disk has turned onto the jaws by the time the hold is loaded.
+        let yaw_row = |r: &RunReport| {
+            r.thesis_rows
+                .iter()
+                .find(|t| t.quantity.starts_with("disk's turn"))
+                .expect("the floppy scenario has the disk's turn row")
+                .pass
+        };
+        assert!(
+            yaw_row(&touch) && !yaw_row(&blind) && !yaw_row(&no_angle),
+            "seed {seed}: disk yaw at the lift {ya}° touch, {yb}° blind, {yn}° without eq 4.6"
+        );
+        assert!(
+            ya > 4.0 && yb < 0.5 * ya && yn < 0.5 * ya,
+            "seed {seed}: disk yaw at the lift {ya}° touch, {yb}° blind, {yn}° without eq 4.6"
         );
         // With touch: Fig 4.4's tactile band (NUMBERS §4: < 2.5°), 0.04-0.94° measured.
         assert!(
