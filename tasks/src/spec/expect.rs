@@ -185,11 +185,11 @@ impl AngleCalibrationSpec {
 }
 
 deft_framework::form! {
-    /// The gripper's orientation with respect to the object on the first row of the
-    /// phase `phase`, degrees, as `FinalToolToObjectAngle` (the turn about the tool's x,
-    /// the fingertips' axis, from the object's face normal to the jaw axis, folded into
-    /// ±90°), with the face normal named, on the phase's first row on which both
-    /// fingertips press at least `min_force`; NaN if there is none:
+    /// The gripper's orientation with respect to the object, degrees, as
+    /// `FinalToolToObjectAngle` (the turn about the tool's x, the fingertips' axis, from
+    /// the object's face normal to the jaw axis, folded into ±90°) with the face normal
+    /// named, on the first row of the phase `phase` on which both fingertips press at
+    /// least `min_force`; NaN if there is none:
     /// `ToolToObjectAngleAtPhase(phase: "load", face_normal: Z, min_force: 1.0)`. The angle as grasped,
     /// while the object's holder may still hold it (Fig 4.10): once the gripper alone
     /// holds a flat object its squeeze turns the object onto the jaws, and the final
@@ -197,7 +197,7 @@ deft_framework::form! {
     /// object with respect to the gripper cannot be corrected after the object has
     /// been grasped").
     AngleAtPhaseSpec as "ToolToObjectAngleAtPhase" {
-        /// The phase whose first row is measured.
+        /// The phase it is measured in.
         #[check(non_empty)]
         phase: String,
         /// The object's axis normal to the faces grasped: `Y` (the plate's handle, the
