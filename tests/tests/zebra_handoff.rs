@@ -411,7 +411,7 @@ fn fig_4_10_without_touch_the_disk_is_taken_over_turned_against_the_jaws() {
         // the gripper turned to the disk and the disk is lifted about as the hand had
         // turned it (5.9-6.6° measured); without touch's orientation control (blind, or
         // without eq 4.6) the squeeze turned the disk back onto the jaws once the hand
-        // had let go (0.1-1.3° left). Without eq 4.6 the angle row itself passes: the
+        // had let go (0.1-1.5° left). Without eq 4.6 the angle row itself passes: the
         // freed disk has turned onto the jaws by the time the hold is loaded.
         let yaw_row = |r: &RunReport| {
             r.thesis_rows
@@ -428,7 +428,7 @@ fn fig_4_10_without_touch_the_disk_is_taken_over_turned_against_the_jaws() {
             ya > 4.0 && yb < 0.5 * ya && yn < 0.5 * ya,
             "seed {seed}: disk yaw at the lift {ya}° touch, {yb}° blind, {yn}° without eq 4.6"
         );
-        // With touch: Fig 4.4's tactile band (NUMBERS §4: < 2.5°), 0.04-0.94° measured.
+        // With touch: Fig 4.4's tactile band (NUMBERS §4: < 2.5°), 0.0-1.04° measured.
         assert!(
             a_pass && a.abs() < 2.5,
             "seed {seed}: with touch {a}° (pass {a_pass})"
