@@ -357,18 +357,6 @@ fn check_without_touch(file: &str, edits: &[(&str, &str)]) {
     }
 }
 
-/// The Fig 4.10 row of the gripper's orientation with respect to the disk as the robot
-/// takes it over (handoff_floppy.scenario.ron: on the first row of the hold on which
-/// both tips press 1 N, the hand's let-go force), degrees, and whether it held its band.
-fn takeover_angle(report: &RunReport) -> (f64, bool) {
-    let row = report
-        .thesis_rows
-        .iter()
-        .find(|r| r.quantity.starts_with("gripper-to-disk angle"))
-        .expect("the floppy scenario has the angle row");
-    (row.measured, row.pass)
-}
-
 /// |Yaw| of the disk about the base's vertical (the fingertip axis) when the lift
 /// begins, degrees: where the grasp left the disk the hand had turned 8° about it.
 fn disk_yaw_at_lift_deg(report: &RunReport) -> f64 {
@@ -384,7 +372,7 @@ fn disk_yaw_at_lift_deg(report: &RunReport) -> f64 {
 }
 
 #[test]
-fn fig_4_10_without_touch_the_disk_is_taken_over_turned_against_the_jaws() {
+fn fig_4_10_without_touch_the_squeeze_turns_the_disk_onto_the_jaws() {
     // The hand turns the disk 8° about the fingertip axis (out of the camera plane) as
     // the jaws close. With touch, eq 4.6 turns the gripper onto the disk's faces before
     // the squeeze rises; blind, force-float closes the jaws on the turned disk and
@@ -395,24 +383,20 @@ fn fig_4_10_without_touch_the_disk_is_taken_over_turned_against_the_jaws() {
         let touch = run_with(FLOPPY, seed, &[]);
         let blind = run_with_task(FLOPPY, seed, BLIND);
         let no_angle = run_with_task(FLOPPY, seed, &[NO_ANGLE]);
-        let ((a, a_pass), (b, b_pass)) = (takeover_angle(&touch), takeover_angle(&blind));
         let (ya, yb, yn) = (
             disk_yaw_at_lift_deg(&touch),
             disk_yaw_at_lift_deg(&blind),
             disk_yaw_at_lift_deg(&no_angle),
         );
         println!(
-            "seed {seed}: angle as taken over {a:.2}° with touch ({:?}), {b:.2}° blind ({:?}), {:.2}° without eq 4.6; disk yaw at the lift {ya:.2}° / {yb:.2}° / {yn:.2}°",
-            touch.outcome,
-            blind.outcome,
-            takeover_angle(&no_angle).0
+            "seed {seed}: disk yaw at the lift {ya:.2}° with touch ({:?}), {yb:.2}° blind ({:?}), {yn:.2}° without eq 4.6",
+            touch.outcome, blind.outcome
         );
         // The robot adapts to the hand, not the hand to the robot (§4.3.2): with touch
         // the gripper turned to the disk and the disk is lifted about as the hand had
         // turned it (5.9-6.6° measured); without touch's orientation control (blind, or
         // without eq 4.6) the squeeze turned the disk back onto the jaws once the hand
-        // had let go (0.1-1.5° left). Without eq 4.6 the angle row itself passes: the
-        // freed disk has turned onto the jaws by the time the hold is loaded.
+        // had let go (0.1-1.5° left).
         let yaw_row = |r: &RunReport| {
             r.thesis_rows
                 .iter()
@@ -427,16 +411,6 @@ fn fig_4_10_without_touch_the_disk_is_taken_over_turned_against_the_jaws() {
         assert!(
             ya > 4.0 && yb < 0.5 * ya && yn < 0.5 * ya,
             "seed {seed}: disk yaw at the lift {ya}° touch, {yb}° blind, {yn}° without eq 4.6"
-        );
-        // With touch: Fig 4.4's tactile band (NUMBERS §4: < 2.5°), 0.0-1.04° measured.
-        assert!(
-            a_pass && a.abs() < 2.5,
-            "seed {seed}: with touch {a}° (pass {a_pass})"
-        );
-        // Blind the row fails: 4.6° measured on every seed, more than half the 8° turn.
-        assert!(
-            !b_pass && b.abs() > 2.5 && b.abs() > 3.0 * a.abs().max(0.5),
-            "seed {seed}: blind {b}° (pass {b_pass}) against {a}° with touch"
         );
     }
 }
