@@ -264,8 +264,23 @@ impl KernelTables {
             Along::Point => &self.point,
             Along::Cumulative => &self.line,
         };
-        let (cx, fx) = self.corner(x_m);
-        let (cy, fy) = self.corner(y_m);
+        self.interpolate(table, along, i, j, self.corner(x_m), self.corner(y_m))
+    }
+
+    /// Taxel `(i, j)`'s `[normal, shear along arc, shear along axis]` from `table`,
+    /// bilinear between the four grid points around its offset, given as each axis's
+    /// lower grid corner and the upper corner's weight ([`Self::corner`]); grid points
+    /// off the table contribute nothing.
+    #[inline]
+    fn interpolate(
+        &self,
+        table: &Table,
+        along: Along,
+        i: usize,
+        j: usize,
+        (cx, fx): (i64, f64),
+        (cy, fy): (i64, f64),
+    ) -> [f64; 3] {
         let m = STEPS_PER_PITCH as i64;
         let n_grid = (self.blocks * STEPS_PER_PITCH) as i64;
         let mut out = [0.0; 3];
@@ -314,8 +329,6 @@ impl KernelTables {
             Along::Point => &self.point,
             Along::Cumulative => &self.line,
         };
-        let m = STEPS_PER_PITCH as i64;
-        let n_grid = (self.blocks * STEPS_PER_PITCH) as i64;
         for i in 0..ROWS {
             let mut tx = [0.0; COLS];
             let mut ty = [0.0; COLS];
@@ -327,29 +340,9 @@ impl KernelTables {
             let fl_x = tx.map(floor_in_range);
             let fl_y = ty.map(floor_in_range);
             for j in 0..COLS {
-                let (cx, fx) = (fl_x[j] as i64, tx[j] - fl_x[j]);
-                let (cy, fy) = (fl_y[j] as i64, ty[j] - fl_y[j]);
-                let mut out = [0.0; 3];
-                for (kx, ky, c) in [
-                    (cx, cy, (1.0 - fx) * (1.0 - fy)),
-                    (cx + 1, cy, fx * (1.0 - fy)),
-                    (cx, cy + 1, (1.0 - fx) * fy),
-                    (cx + 1, cy + 1, fx * fy),
-                ] {
-                    let gx = kx + i as i64 * m;
-                    if c == 0.0 || !(0..n_grid).contains(&gx) {
-                        continue;
-                    }
-                    let Some(gy) = along.grid_row(ky + j as i64 * m, n_grid) else {
-                        continue;
-                    };
-                    let Some(values) = table.by_grid.get((gx * n_grid + gy) as usize) else {
-                        continue;
-                    };
-                    for (o, v) in out.iter_mut().zip(values) {
-                        *o += c * v;
-                    }
-                }
+                let x = (fl_x[j] as i64, tx[j] - fl_x[j]);
+                let y = (fl_y[j] as i64, ty[j] - fl_y[j]);
+                let out = self.interpolate(table, along, i, j, x, y);
                 normal[i][j] += w[0] * out[0];
                 shear[i][j] += w[1] * out[1] + w[2] * out[2];
             }

@@ -304,8 +304,14 @@ mod solve_tests {
             match (expected, got) {
                 (None, None) => {}
                 (Some(e), Some(g)) => {
+                    // A NaN's sign and payload are not specified (they differ between
+                    // optimisation levels), so a NaN need only meet a NaN.
                     for (e, g) in e.iter().zip(g.iter()) {
-                        assert_eq!(e.to_bits(), g.to_bits(), "{a} {b}");
+                        if e.is_nan() {
+                            assert!(g.is_nan(), "{a} {b}");
+                        } else {
+                            assert_eq!(e.to_bits(), g.to_bits(), "{a} {b}");
+                        }
                     }
                 }
                 (e, g) => panic!("{e:?} vs {g:?} for {a}"),
