@@ -6,7 +6,6 @@ use std::f64::consts::FRAC_PI_2;
 
 use nalgebra::Vector3;
 
-use super::settle::BacklashStart;
 use crate::config_check::{InvalidField, finite, non_negative, positive, reject};
 
 /// Number of arm joints.
@@ -95,6 +94,24 @@ impl JointConfig {
         non_negative(field[10], self.integral_gain_nm_per_rad)?;
         positive(field[11], self.torque_limit_nm)
     }
+}
+
+/// Where each link starts inside its gear's dead zone.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum BacklashStart {
+    /// Every link exactly in the middle of its backlash, on every seed: an arm with no
+    /// history (the state deft started every run in before the start was seeded).
+    Centred,
+    /// Each link drawn from the run's seed, independently per joint and uniformly over
+    /// its whole dead zone `[−b/2, +b/2]` from the motor (encoder) angle. Uniform
+    /// because what the previous motion left is unknown at the start of a trial: the
+    /// teeth on either flank or, after a reversal or a link coasting on against its
+    /// bearing friction when the motor stopped, anywhere between, and nothing the
+    /// thesis reports favours one place; on a bounded interval with no other
+    /// knowledge the uniform is the least informed (largest entropy) choice. It
+    /// includes both flanks, so it spans the whole spread the backlash can make.
+    #[default]
+    Seeded,
 }
 
 /// The whole arm.

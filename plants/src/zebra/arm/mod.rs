@@ -12,8 +12,8 @@ mod resolve;
 mod settle;
 
 pub use chain::Arm;
-pub use config::{ArmConfig, DEFAULT_SERVO_BANDWIDTH_HZ, JointConfig, N_JOINTS};
+pub use config::{ArmConfig, BacklashStart, DEFAULT_SERVO_BANDWIDTH_HZ, JointConfig, N_JOINTS};
 pub use drive::{JointDrive, coulomb_step};
 pub use kinematics::{ArmKinematics, JointVector};
 pub use resolve::{Resolution, damping_for, resolve_twist};
-pub use settle::{BACKLASH_STREAM, BacklashStart, link_offsets_in_backlash};
+pub use settle::{BACKLASH_STREAM, link_offsets_in_backlash};

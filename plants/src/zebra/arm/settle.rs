@@ -1,5 +1,5 @@
 //! Where each link rests inside its gear's backlash when a run starts
-//! ([`BacklashStart`], [`link_offsets_in_backlash`]).
+//! ([`link_offsets_in_backlash`], under the config's [`BacklashStart`]).
 //!
 //! A real arm's gears rest wherever the previous motion left them: the last move
 //! before a trial (the operator jogging the arm home, the previous trial's retreat)
@@ -16,30 +16,12 @@ use rand::RngExt;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
-use super::config::{ArmConfig, N_JOINTS};
+use super::config::{ArmConfig, BacklashStart, N_JOINTS};
 use super::kinematics::JointVector;
 
 /// Random stream of the links' start inside the backlash ("ZBKL"), apart from every
 /// sensor's noise stream, so that seeding it changes no sensor's noise.
 pub const BACKLASH_STREAM: u64 = 0x5A42_4B4C;
-
-/// Where each link starts inside its gear's dead zone.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum BacklashStart {
-    /// Every link exactly in the middle of its backlash, on every seed: an arm with no
-    /// history (the state deft started every run in before the start was seeded).
-    Centred,
-    /// Each link drawn from the run's seed, independently per joint and uniformly over
-    /// its whole dead zone `[−b/2, +b/2]` from the motor (encoder) angle. Uniform
-    /// because what the previous motion left is unknown at the start of a trial: the
-    /// teeth on either flank or, after a reversal or a link coasting on against its
-    /// bearing friction when the motor stopped, anywhere between, and nothing the
-    /// thesis reports favours one place; on a bounded interval with no other
-    /// knowledge the uniform is the least informed (largest entropy) choice. It
-    /// includes both flanks, so it spans the whole spread the backlash can make.
-    #[default]
-    Seeded,
-}
 
 /// The links' start relative to the motors (link − motor angle, rad, each within
 /// `±backlash_rad / 2`) for a run seeded `seed` under `config.backlash_start`: all 0 for
