@@ -220,7 +220,7 @@ fn fig_4_8_turning_in_contact_drags_the_rod() {
     // Reorient backs the jaws off before it turns (§4.2.2: "the sensor temporarily
     // breaks contact"); turning in contact instead, the arm's drives swing the pressing
     // finger into the rod at the turn's start and the skin drags it: the peak doubles
-    // (measured, seed 1: 1.04 N against 0.53 N) and leaves the band.
+    // (measured, seed 1: 1.02 N against 0.49 N) and leaves the band.
     let in_contact = inline_touch_task(
         "Reorient(rate: 0.1, threshold: 0.15)",
         "Reorient(rate: 0.1, threshold: 0.15, backoff: 0.0)",
