@@ -2,26 +2,7 @@
 //! with the physics behind each row removed or reversed: the rows must come out of the
 //! joint friction, the first finger's push and the grasp model, not out of the metric.
 
-use deft_framework::Outcome;
-use deft_tasks::evaluate::{RunReport, run};
-
-/// Runs shipped scenario `file` at `seed` with `edits` (text replacements) applied.
-fn run_with(file: &str, seed: u64, edits: &[(&str, &str)]) -> RunReport {
-    let mut s = deft_tests::scenario_with(file, edits);
-    let report = run(&mut s, Some(seed));
-    assert_eq!(report.outcome, Outcome::Succeeded, "{file} seed {seed}");
-    report
-}
-
-/// The value of the row whose quantity starts with `quantity`.
-fn row(report: &RunReport, quantity: &str) -> f64 {
-    report
-        .thesis_rows
-        .iter()
-        .find(|r| r.quantity.starts_with(quantity))
-        .unwrap_or_else(|| panic!("no row `{quantity}`"))
-        .measured
-}
+use deft_tests::{row, run_succeeding};
 
 const MIN: &str = "hand/min_stiffness.scenario.ron";
 const ADDED: &str = "hand/min_stiffness_added_friction.scenario.ron";
@@ -31,11 +12,11 @@ const TOUCH: &str = "hand/peg_tip_touch.scenario.ron";
 #[test]
 fn fig_5_4_the_loop_is_the_joints_friction_around_the_commanded_stiffness() {
     for seed in 1..=5 {
-        let low = run_with(MIN, seed, &[]);
+        let low = run_succeeding(MIN, seed, &[]);
         let k = row(&low, "stiffness beyond");
         // NUMBERS §5: 240 N/m ± 25 % (200 commanded, in series with the tips' rubber).
         assert!((180.0..=300.0).contains(&k), "seed {seed}: {k}");
-        let high = run_with(ADDED, seed, &[]);
+        let high = run_succeeding(ADDED, seed, &[]);
         let friction = row(&high, "friction at the object");
         assert!((0.6..=1.0).contains(&friction), "seed {seed}: {friction}");
         // The low-friction loop is narrower (2 × 0.1 N against 2 × 0.4 N of joint
@@ -51,7 +32,7 @@ fn fig_5_4_the_loop_is_the_joints_friction_around_the_commanded_stiffness() {
 
 #[test]
 fn fig_5_4_without_joint_friction_the_loop_closes() {
-    let report = run_with(
+    let report = run_succeeding(
         ADDED,
         1,
         &[("joint_friction: 0.4,", "joint_friction: 0.0,")],
@@ -66,7 +47,7 @@ fn fig_5_4_without_joint_friction_the_loop_closes() {
 #[test]
 fn fig_5_12_13_the_tip_persists_without_touch_and_is_rolled_out_with_it() {
     for seed in 1..=5 {
-        let blind = run_with(NO_TOUCH, seed, &[]);
+        let blind = run_succeeding(NO_TOUCH, seed, &[]);
         let tip = row(&blind, "peg tipped");
         let settled = row(&blind, "peg angle once grasped");
         let error = row(&blind, "final orientation error");
@@ -78,7 +59,7 @@ fn fig_5_12_13_the_tip_persists_without_touch_and_is_rolled_out_with_it() {
         // The grasp rolls the peg back some of the way, into the friction cones.
         assert!(settled < tip, "seed {seed}: {settled} ≥ {tip}");
         assert!(error >= 4.0, "seed {seed}: error {error}");
-        let seeing = run_with(TOUCH, seed, &[]);
+        let seeing = run_succeeding(TOUCH, seed, &[]);
         let error = row(&seeing, "final orientation error");
         assert!(error.abs() <= 1.5, "seed {seed}: error with touch {error}");
     }
@@ -86,14 +67,14 @@ fn fig_5_12_13_the_tip_persists_without_touch_and_is_rolled_out_with_it() {
 
 #[test]
 fn fig_5_12_a_centred_peg_is_not_tipped() {
-    let report = run_with(NO_TOUCH, 1, &[("OnTable(y: -0.009)", "OnTable(y: 0.0)")]);
+    let report = run_succeeding(NO_TOUCH, 1, &[("OnTable(y: -0.009)", "OnTable(y: 0.0)")]);
     let tip = row(&report, "peg tipped");
     assert!(tip < 2.0, "a centred peg tipped {tip}°");
 }
 
 #[test]
 fn fig_5_13_without_the_touch_model_the_error_is_back() {
-    let report = run_with(
+    let report = run_succeeding(
         TOUCH,
         1,
         &[(
@@ -109,7 +90,7 @@ fn fig_5_13_without_the_touch_model_the_error_is_back() {
 fn fig_5_16_a_slot_off_by_more_than_chamfer_and_clearance_stops_the_peg() {
     let file = "hand/peg_insertion.scenario.ron";
     let travel = |mouth: &str| {
-        let report = run_with(file, 1, &[("mouth: (-0.055, 0.0)", mouth)]);
+        let report = run_succeeding(file, 1, &[("mouth: (-0.055, 0.0)", mouth)]);
         row(&report, "peg travel")
     };
     // 0.3 mm off: the 0.5 mm chamfer guides the peg in (eq 5.17 holds).
@@ -121,15 +102,15 @@ fn fig_5_16_a_slot_off_by_more_than_chamfer_and_clearance_stops_the_peg() {
 #[test]
 fn fig_5_18_touch_inserts_a_peg_handed_over_at_6_degrees_and_the_blind_hand_does_not() {
     for seed in 1..=5 {
-        let seeing = run_with("hand/handoff_insert_touch.scenario.ron", seed, &[]);
+        let seeing = run_succeeding("hand/handoff_insert_touch.scenario.ron", seed, &[]);
         let travel = row(&seeing, "peg travel");
         assert!(travel <= -0.015, "seed {seed}: with touch {travel}");
-        let blind = run_with("hand/handoff_insert_no_touch.scenario.ron", seed, &[]);
+        let blind = run_succeeding("hand/handoff_insert_no_touch.scenario.ron", seed, &[]);
         let travel = row(&blind, "peg travel");
         assert!(travel >= -0.012, "seed {seed}: without touch {travel}");
     }
     // Handed over upright, the blind hand inserts too: the failure is the 6° angle.
-    let upright = run_with(
+    let upright = run_succeeding(
         "hand/handoff_insert_no_touch.scenario.ron",
         1,
         &[("pose: (0.0, 0.0, 6.0)", "pose: (0.0, 0.0, 0.0)")],

@@ -25,42 +25,10 @@ fn run_with(file: &str, seed: u64, edits: &[(&str, &str)]) -> RunReport {
 /// Runs shipped scenario `file` at `seed` with its task's text edited by `task_edits`
 /// (each a text the task must contain): the way a test takes a modality out of a task.
 fn run_with_task(file: &str, seed: u64, task_edits: &[(&str, &str)]) -> RunReport {
-    let path = deft_tests::library(file);
-    let scenario = std::fs::read_to_string(&path).unwrap();
-    let task_name = scenario
-        .split("task: \"")
-        .nth(1)
-        .and_then(|rest| rest.split('"').next())
-        .unwrap()
-        .to_owned();
-    let dir = path.parent().unwrap();
-    let mut task = std::fs::read_to_string(dir.join(&task_name)).unwrap();
-    for (from, to) in task_edits {
-        assert!(task.contains(from), "{task_name} has no `{from}`");
-        task = task.replace(from, to);
-    }
-    // One pair of files per call: tests running at once may make the same edit, and
-    // one writing a file while another reads it would hand the reader an empty file.
-    static CALLS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
-    let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-    let mut tag = std::collections::hash_map::DefaultHasher::new();
-    std::hash::Hash::hash(&(file, task_edits), &mut tag);
-    let stem = format!(
-        "deft_handoff_{}_{call}_{:x}",
-        std::process::id(),
-        std::hash::Hasher::finish(&tag)
-    );
-    let task_path = std::env::temp_dir().join(format!("{stem}.task.ron"));
-    std::fs::write(&task_path, task).unwrap();
-    let scenario = scenario.replace(
-        &format!("task: \"{task_name}\""),
-        &format!("task: \"{}\"", task_path.display()),
-    );
-    let scenario_path = std::env::temp_dir().join(format!("{stem}.scenario.ron"));
-    std::fs::write(&scenario_path, scenario).unwrap();
-    let mut s = deft_tasks::scenario::load_scenario(&scenario_path)
-        .unwrap_or_else(|d| panic!("{file} with its task edited loads:\n{d}"));
-    run(&mut s, Some(seed))
+    run(
+        &mut deft_tests::scenario_with_task(file, task_edits),
+        Some(seed),
+    )
 }
 
 fn seconds(row: &TraceRow) -> f64 {

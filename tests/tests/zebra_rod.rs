@@ -9,8 +9,8 @@
 //! cross-run claims (tactile ≤ 0.6× force-float force, ≤ 0.3× torque) are
 //! `fig_4_8_tactile_is_gentler_than_force_float`, ignored with the reason.
 
-use deft_framework::Outcome;
-use deft_tasks::evaluate::{RunReport, run};
+use deft_tasks::evaluate::RunReport;
+use deft_tests::{row, run_succeeding};
 
 const TOUCH: &str = "zebra/rod_touch.scenario.ron";
 const FLOAT: &str = "zebra/rod_float.scenario.ron";
@@ -24,31 +24,6 @@ const BACKLASH_CENTRED: (&str, &str) = (
     "plant: ZebraZero(",
     "plant: ZebraZero(arm: Arm(backlash_start: Centred), ",
 );
-
-/// Runs shipped scenario `file` at `seed` with `edits` (text replacements) applied; it
-/// must succeed.
-fn run_with(file: &str, seed: u64, edits: &[(&str, &str)]) -> RunReport {
-    // Unedited, the shipped file itself (tests running at once would share the edited
-    // copy's name).
-    let mut s = if edits.is_empty() {
-        deft_tests::scenario(file)
-    } else {
-        deft_tests::scenario_with(file, edits)
-    };
-    let report = run(&mut s, Some(seed));
-    assert_eq!(report.outcome, Outcome::Succeeded, "{file} seed {seed}");
-    report
-}
-
-/// The value of the row whose quantity starts with `quantity`.
-fn row(report: &RunReport, quantity: &str) -> f64 {
-    report
-        .thesis_rows
-        .iter()
-        .find(|r| r.quantity.starts_with(quantity))
-        .unwrap_or_else(|| panic!("no row `{quantity}`"))
-        .measured
-}
 
 /// When phase `name` was first entered, s.
 fn entered(report: &RunReport, name: &str) -> f64 {
@@ -73,7 +48,7 @@ fn disturbance(report: &RunReport, which: &str) -> (f64, f64) {
 #[test]
 fn fig_4_7_4_8_rows_for_seeds_1_to_5() {
     for seed in SEEDS {
-        let touch = run_with(TOUCH, seed, &[]);
+        let touch = run_succeeding(TOUCH, seed, &[]);
         // Fig 4.7 left, the array sum (what the figure plots): 2.2 N asked, lands a
         // little above (NUMBERS §4: +0.6 / −0.2 N).
         let sensed = row(&touch, "final grasp force with tactile, array sum");
@@ -92,7 +67,7 @@ fn fig_4_7_4_8_rows_for_seeds_1_to_5() {
         assert!((0.25..=1.0).contains(&force), "seed {seed}: {force} N");
         assert!((0.05..=0.2).contains(&torque), "seed {seed}: {torque} N·m");
 
-        let float = run_with(FLOAT, seed, &[]);
+        let float = run_succeeding(FLOAT, seed, &[]);
         // Fig 4.7 right: without touch the screw closes until it stalls (NUMBERS: 4–12 N).
         let blind = row(&float, "grasp force without tactile");
         assert!((4.0..=12.0).contains(&blind), "seed {seed}: {blind} N");
@@ -112,8 +87,8 @@ fn fig_4_7_4_8_rows_for_seeds_1_to_5() {
 fn fig_4_8_tactile_is_gentler_than_force_float() {
     let (mut forces, mut torques) = (Vec::new(), Vec::new());
     for seed in SEEDS {
-        let (ft, tt) = disturbance(&run_with(TOUCH, seed, &[]), "tactile");
-        let (ff, tf) = disturbance(&run_with(FLOAT, seed, &[]), "force-float");
+        let (ft, tt) = disturbance(&run_succeeding(TOUCH, seed, &[]), "tactile");
+        let (ff, tf) = disturbance(&run_succeeding(FLOAT, seed, &[]), "force-float");
         assert!(ft <= 0.6 * ff, "seed {seed}: force {ft} vs {ff}");
         assert!(tt <= 0.3 * tf, "seed {seed}: torque {tt} vs {tf}");
         forces.push((ft, ff));
@@ -146,11 +121,11 @@ fn fig_4_7_the_landing_above_the_target_shrinks_without_the_motors_inertia() {
     let (mut with, mut without) = (Vec::new(), Vec::new());
     for seed in SEEDS {
         let a = row(
-            &run_with(TOUCH, seed, &[BACKLASH_CENTRED]),
+            &run_succeeding(TOUCH, seed, &[BACKLASH_CENTRED]),
             "final grasp force with tactile, array",
         );
         let b = row(
-            &run_with(TOUCH, seed, &inertia_free),
+            &run_succeeding(TOUCH, seed, &inertia_free),
             "final grasp force with tactile, array",
         );
         assert!(b < a, "seed {seed}: {b} N without inertia, {a} N with");
@@ -195,11 +170,11 @@ fn fig_4_8_the_disturbance_comes_from_the_rods_offset_and_yaw() {
     // the encoders is not on the true jaws (measured, seed 1: 1.45 N centred and
     // aligned, 1.10 N centred, against 0.49 N shipped).
     let centre = BACKLASH_CENTRED;
-    let (force, _) = disturbance(&run_with(TOUCH, seed, &[centre]), "tactile");
+    let (force, _) = disturbance(&run_succeeding(TOUCH, seed, &[centre]), "tactile");
     // Exactly centred and aligned, the vision leaves the rod where the jaws close
     // symmetrically: equal forces, nothing on the mount.
     let (f, t) = disturbance(
-        &run_with(TOUCH, seed, &[centred, aligned, centre]),
+        &run_succeeding(TOUCH, seed, &[centred, aligned, centre]),
         "tactile",
     );
     assert!(f < 0.05 && t < 0.01, "centred and aligned: {f} N, {t} N·m");
@@ -207,7 +182,7 @@ fn fig_4_8_the_disturbance_comes_from_the_rods_offset_and_yaw() {
     // touches on the turned face first (measured, seed 1: 0.44 N and 0.41 N, against
     // 0.53 N with both).
     for (what, edit) in [("aligned", aligned), ("centred", centred)] {
-        let (f, _) = disturbance(&run_with(TOUCH, seed, &[edit, centre]), "tactile");
+        let (f, _) = disturbance(&run_succeeding(TOUCH, seed, &[edit, centre]), "tactile");
         assert!(
             (0.25..=force + 1e-9).contains(&f),
             "{what}: {f} N against {force} N"
@@ -227,9 +202,9 @@ fn fig_4_8_turning_in_contact_drags_the_rod() {
     );
     let task_line = "task: \"rod_touch.task.ron\",";
     for seed in 1..=2 {
-        let (backed_off, _) = disturbance(&run_with(TOUCH, seed, &[]), "tactile");
+        let (backed_off, _) = disturbance(&run_succeeding(TOUCH, seed, &[]), "tactile");
         let edit = (task_line, in_contact.as_str());
-        let (turned_in_contact, _) = disturbance(&run_with(TOUCH, seed, &[edit]), "tactile");
+        let (turned_in_contact, _) = disturbance(&run_succeeding(TOUCH, seed, &[edit]), "tactile");
         assert!(
             turned_in_contact > 1.5 * backed_off && turned_in_contact > 1.0,
             "seed {seed}: {turned_in_contact} N in contact, {backed_off} N backed off"
@@ -245,7 +220,10 @@ fn fig_4_7_without_touch_the_grasp_force_is_the_screws_velocity_servo_stall() {
         "opening: 0.035,",
         "opening: 0.035, gripper: Gripper(velocity_gain: 1.0e-2),",
     )];
-    let blind = row(&run_with(FLOAT, 1, &stiff), "grasp force without tactile");
+    let blind = row(
+        &run_succeeding(FLOAT, 1, &stiff),
+        "grasp force without tactile",
+    );
     assert!(blind > 12.0, "with twice the servo gain: {blind} N");
 }
 
@@ -287,7 +265,7 @@ fn speed_at(speed: &[(f64, f64)], t_s: f64) -> f64 {
 #[test]
 fn the_hand_over_comes_when_the_visual_velocity_is_below_0_5_mm_s() {
     for seed in SEEDS {
-        let report = run_with(TOUCH, seed, &[]);
+        let report = run_succeeding(TOUCH, seed, &[]);
         let handover_s = entered(&report, "contact");
         let speed = true_visual_speed(&report);
         // The approach was fast before it settled.
@@ -306,13 +284,13 @@ fn the_hand_over_comes_when_the_visual_velocity_is_below_0_5_mm_s() {
         "VisionSettled(speed: 0.0005,",
         "VisionSettled(speed: 0.005,",
     );
-    let report = run_with(
+    let report = run_succeeding(
         TOUCH,
         1,
         &[("task: \"rod_touch.task.ron\",", loose.as_str())],
     );
     let early_s = entered(&report, "contact");
-    let strict_s = entered(&run_with(TOUCH, 1, &[]), "contact");
+    let strict_s = entered(&run_succeeding(TOUCH, 1, &[]), "contact");
     assert!(early_s < strict_s - 0.5, "{early_s} s against {strict_s} s");
     let at = speed_at(&true_visual_speed(&report), early_s);
     assert!(at > 0.0015, "{at} m/s at the loose hand-over");

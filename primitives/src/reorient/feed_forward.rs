@@ -99,10 +99,15 @@ impl Reorient {
         self.goal_rad
     }
 
+    /// Whether it backs the jaws off before turning (so it commands the grip too).
+    fn backs_off(&self) -> bool {
+        self.form.backoff > 0.0
+    }
+
     /// Holds the turn (and the jaws, when it backs off) still.
-    fn hold_still(&self, backs_off: bool, effort: &mut Effort) {
+    fn hold_still(&self, effort: &mut Effort) {
         effort.push_axis(self.axis, 0.0);
-        if backs_off {
+        if self.backs_off() {
             effort.push_axis(Axis::Grip, 0.0);
         }
     }
@@ -121,7 +126,7 @@ impl Node for Reorient {
     }
 
     fn needs(&self) -> Needs {
-        if self.form.backoff > 0.0 {
+        if self.backs_off() {
             Needs::new(
                 AxisSet::of(&[self.axis, Axis::Grip]),
                 &[SensorKind::TactileArray, SensorKind::ToolPose],
@@ -142,9 +147,8 @@ impl Node for Reorient {
         if self.goal_rad.is_none() {
             self.goal_rad = super::object_angle_rad(ctx.percepts, self.form.threshold);
         }
-        let backs_off = self.form.backoff > 0.0;
         let Some(goal) = self.goal_rad else {
-            self.hold_still(backs_off, effort);
+            self.hold_still(effort);
             return Status::Running;
         };
         if !self.backed_off && goal != 0.0 {
@@ -154,7 +158,7 @@ impl Node for Reorient {
                 .map(|t| t.value.opening_m)
                 .filter(|o| o.is_finite());
             let Some(opening_m) = opening_m else {
-                self.hold_still(backs_off, effort);
+                self.hold_still(effort);
                 return Status::Running;
             };
             let from_m = *self.opening_at_goal_m.get_or_insert(opening_m);
@@ -165,7 +169,7 @@ impl Node for Reorient {
             }
             self.backed_off = true;
         }
-        if backs_off {
+        if self.backs_off() {
             effort.push_axis(Axis::Grip, 0.0);
         }
         let remaining = goal - self.turned_rad;
